@@ -1,0 +1,17 @@
+//! Geometry shared by every stage of unseam: points and curves (from `kurbo`), exact orientation
+//! predicates (from `robust`), 2×2 linear maps and their singular values, polygons.
+//!
+//! Units are whatever the caller uses (millimetres for garments, lattice units for pattern space);
+//! nothing here scales. Exact predicates are used for every combinatorial decision (orientation,
+//! segment crossing); floating-point quantities (areas, singular values) say their tolerance.
+
+mod linear;
+mod polygon;
+mod predicates;
+
+pub use kurbo::{
+    Affine, CubicBez, Line, ParamCurve, ParamCurveArclen, ParamCurveDeriv, Point, Vec2,
+};
+pub use linear::{Linear2, SingularValues};
+pub use polygon::{point_in_polygon, polygon_signed_area};
+pub use predicates::{Orientation, orient2d, segments_cross};

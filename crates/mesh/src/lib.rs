@@ -1,0 +1,3 @@
+//! seam-matched boundary sampling, quality triangulation, Laplacian, solvers.
+//!
+//! (Being built: see the module docs as they land.)

@@ -1,0 +1,47 @@
+//! The subcommands, one file each.
+
+pub mod check;
+pub mod import;
+pub mod inspect;
+pub mod mesh;
+pub mod motif;
+pub mod run;
+pub mod tile;
+
+use anyhow::Result;
+use std::process::ExitCode;
+
+/// Every subcommand.
+#[derive(clap::Subcommand)]
+pub enum Command {
+    /// Convert a pattern from another format (GarmentCode) to the native `*.unseam.json`.
+    Import(import::Args),
+    /// Show a garment's pieces, segments and seams, with warnings.
+    Inspect(inspect::Args),
+    /// Triangulate every piece with seam-matched boundary samples; draw the meshes.
+    Mesh(mesh::Args),
+    /// Make a built-in wallpaper motif tile.
+    Motif(motif::Args),
+    /// Work with tile images (`unseam tile check IMAGE --group G`).
+    Tile(tile::Args),
+    /// Map a print onto a garment and write print-ready files.
+    Run(run::Args),
+    /// Run the embedded example (tshirt, built-in motif, best method) into a folder.
+    Demo(run::DemoArgs),
+    /// Recompute every quality metric of a run folder from its files.
+    Check(check::Args),
+}
+
+/// Run one subcommand.
+pub fn run(command: Command) -> Result<ExitCode> {
+    match command {
+        Command::Import(a) => import::run(a),
+        Command::Inspect(a) => inspect::run(a),
+        Command::Mesh(a) => mesh::run(a),
+        Command::Motif(a) => motif::run(a),
+        Command::Tile(a) => tile::run(a),
+        Command::Run(a) => run::run(a),
+        Command::Demo(a) => run::demo(a),
+        Command::Check(a) => check::run(a),
+    }
+}

@@ -1,0 +1,8 @@
+//! Integration tests of the `unseam` command line, in one test binary (one module per area).
+
+mod garment;
+mod mesh;
+mod metrics;
+mod run;
+mod util;
+mod wallpaper;
