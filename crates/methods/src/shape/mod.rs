@@ -1,0 +1,1 @@
+//! Method `shape` (being built).

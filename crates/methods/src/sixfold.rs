@@ -1,0 +1,1 @@
+//! Method `sixfold` (being built).
