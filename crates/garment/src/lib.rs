@@ -1,20 +1,39 @@
 //! The sewing pattern: pieces (closed loops of line and cubic Bézier segments) and the seams that
-//! sew pairs of whole segments together; the native `*.unseam.json` format, importers, validation.
+//! sew pairs of whole segments together; the native `*.unseam.json` format, the GarmentCode
+//! importer, validation.
 //!
-//! Invariants of a [`Garment`] that has passed [`validate`](crate::validate) (every loader runs it):
+//! Invariants of a [`Garment`] that has passed [`validate`] (every loader runs it):
 //! coordinates are millimetres with y up; every piece is drawn as seen from the printed (right)
 //! side of the fabric and its boundary loop runs counter-clockwise; consecutive segments meet
 //! exactly (the end point of one *is* the start point of the next); a seam joins two distinct whole
 //! segments and no segment is in two seams. In that orientation a seam joins `a`'s start to `b`'s
 //! end: `a(s)` meets `b(1 − s)` with `s` normalised arclength, unless `same_direction` is set
 //! (a right-to-wrong seam, `a(s)` meets `b(s)`).
+//!
+//! Entry point: [`load_garment`] (format detected by content) → [`Loaded`] `{ garment, warnings }`.
 
+mod crossing;
+mod error;
 mod garment;
+mod garmentcode;
+mod load;
+mod names;
+mod native;
+mod orient;
 mod piece;
 mod seam;
 mod segment;
+mod validate;
 
+pub use crossing::{Crossing, FLATTEN_TOLERANCE_MM, find_crossing};
+pub use error::{At, GarmentError, Mm, Warning};
 pub use garment::Garment;
+pub use garmentcode::{ARC_TOLERANCE_MM, CircleArc, EdgeShape, import_garmentcode};
+pub use load::{Format, Loaded, detect_format, load_garment, load_text};
+pub use names::is_valid_name;
+pub use native::{CLOSE_SNAP_MM, FORMAT_VERSION, mm_per_unit, read_native, write_native};
+pub use orient::{orient, reverse_loop};
 pub use piece::{Piece, Placement};
 pub use seam::{Seam, SegmentRef};
-pub use segment::{Curve, Segment};
+pub use segment::{ARCLEN_ACCURACY_MM, Curve, Segment};
+pub use validate::{MIN_AREA_MM2, SEAM_MISMATCH_WARN, TINY_SEGMENT_MM, validate, validate_as};

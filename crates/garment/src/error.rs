@@ -1,0 +1,422 @@
+//! What can be wrong with a garment file: one error type for everything that stops loading
+//! ([`GarmentError`]) and one for what is suspicious but normal ([`Warning`]).
+//!
+//! Every message starts with the file (and, for JSON, `line:column`), then names the piece,
+//! segment or seam involved, says what is wrong with the numbers that show it, and ends with
+//! what to do. Coordinates and lengths are printed in millimetres, the unit the garment is
+//! held in after loading, rounded to 3 decimals.
+
+use kurbo::Point;
+use std::fmt;
+
+/// A length in mm, printed with at most 3 decimals and no trailing zeros (`10`, `0.5`, `12.346`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mm(pub f64);
+
+impl fmt::Display for Mm {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if !self.0.is_finite() {
+            return write!(f, "{}", self.0);
+        }
+        let s = format!("{:.3}", self.0);
+        let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.') } else { &s };
+        // "-0" reads oddly in a message.
+        if s == "-0" { write!(f, "0") } else { write!(f, "{s}") }
+    }
+}
+
+/// A point in mm, printed as `(x, y)` with [`Mm`] precision.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct At(pub Point);
+
+impl fmt::Display for At {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "({}, {})", Mm(self.0.x), Mm(self.0.y))
+    }
+}
+
+/// Why a garment could not be loaded. `file` is the source name given to the loader (a path
+/// for files); every variant names the piece / segment / seam involved.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum GarmentError {
+    /// The file could not be read.
+    #[error("{file}: cannot read the file: {source}; check the path and its permissions")]
+    Io {
+        /// Source name.
+        file: String,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+    /// The text is not valid JSON, or a field has the wrong shape.
+    #[error("{file}:{line}:{column}: {message}")]
+    Json {
+        /// Source name.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// What the parser expected.
+        message: String,
+    },
+    /// Neither a native nor a GarmentCode file.
+    #[error(
+        "{file}: not a garment file: expected a native file (a top-level \"unseam\" key) or a \
+         GarmentCode specification (a \"pattern\" object with \"panels\")"
+    )]
+    UnknownFormat {
+        /// Source name.
+        file: String,
+    },
+    /// A native file of a version this build does not read.
+    #[error(
+        "{file}: \"unseam\": {version} is not a format version this build reads; it reads version 1"
+    )]
+    UnsupportedVersion {
+        /// Source name.
+        file: String,
+        /// The version found.
+        version: String,
+    },
+    /// Units other than mm, cm, in (or a GarmentCode `units_in_meter` that is not positive).
+    #[error("{file}: units {units} are not known; use \"mm\", \"cm\" or \"in\"")]
+    UnknownUnits {
+        /// Source name.
+        file: String,
+        /// The units as written.
+        units: String,
+    },
+    /// A GarmentCode stitch that is not two `{"panel", "edge"}` sides (and optionally "right_wrong").
+    #[error("{file}: {seam}: {problem}")]
+    BadStitch {
+        /// Source name.
+        file: String,
+        /// Which stitch (`stitches[3]`).
+        seam: String,
+        /// What is wrong and what to do.
+        problem: String,
+    },
+    /// A feature of the source format this reader does not support.
+    #[error("{file}: {problem}")]
+    Unsupported {
+        /// Source name.
+        file: String,
+        /// What, and what to do instead.
+        problem: String,
+    },
+    /// The garment has no pieces.
+    #[error("{file}: the garment has no pieces; add at least one piece")]
+    NoPieces {
+        /// Source name.
+        file: String,
+    },
+    /// A piece or segment name outside `[A-Za-z0-9_-]+`.
+    #[error("{file}: {what} {name:?} is not allowed; use only letters, digits, '_' and '-'")]
+    BadName {
+        /// Source name.
+        file: String,
+        /// "piece name" or "piece 'front', segment id".
+        what: String,
+        /// The offending name.
+        name: String,
+    },
+    /// Two pieces with one name.
+    #[error("{file}: two pieces are named '{piece}'; piece names must be unique")]
+    DuplicatePiece {
+        /// Source name.
+        file: String,
+        /// The repeated name.
+        piece: String,
+    },
+    /// Two segments of a piece with one id.
+    #[error(
+        "{file}: piece '{piece}': two segments have the id '{segment}'; ids must be unique within a piece"
+    )]
+    DuplicateSegment {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// The repeated id.
+        segment: String,
+    },
+    /// A piece with no segments.
+    #[error(
+        "{file}: piece '{piece}' has no segments; a piece is a closed loop of at least one segment"
+    )]
+    EmptyPiece {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+    },
+    /// A segment whose description is malformed (e.g. `c1` without `c2`, a bad GarmentCode edge).
+    #[error("{file}: piece '{piece}', segment '{segment}': {problem}")]
+    Malformed {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// Segment id (GarmentCode: `e<edge index>`).
+        segment: String,
+        /// What is wrong and what to do.
+        problem: String,
+    },
+    /// A coordinate is NaN or infinite (after conversion to mm).
+    #[error(
+        "{file}: piece '{piece}', segment '{segment}': a coordinate is not a finite number after \
+         conversion to mm; use coordinates below 1e300"
+    )]
+    NonFinite {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// Segment.
+        segment: String,
+    },
+    /// A segment of zero length.
+    #[error(
+        "{file}: piece '{piece}', segment '{segment}': the segment has zero length (it starts and \
+         ends at {at} and does not move); remove it or move its \"to\""
+    )]
+    ZeroLength {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// Segment.
+        segment: String,
+        /// Where it sits.
+        at: At,
+    },
+    /// Consecutive segments do not meet.
+    #[error(
+        "{file}: piece '{piece}', segment '{segment}': the loop is open — segment ends at {end} \
+         but the next ('{next}') starts at {next_start} (gap {gap} mm); make each segment's \"to\" \
+         the next one's start"
+    )]
+    OpenLoop {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// The segment whose end does not meet.
+        segment: String,
+        /// Its end.
+        end: At,
+        /// The next segment.
+        next: String,
+        /// The next segment's start.
+        next_start: At,
+        /// Distance (mm).
+        gap: Mm,
+    },
+    /// Native format: the last `to` is not the piece's `start`.
+    #[error(
+        "{file}: piece '{piece}', segment '{segment}': the loop is open — the last segment ends at \
+         {end} but the piece starts at {start} (gap {gap} mm); make the last segment's \"to\" \
+         equal the piece's \"start\""
+    )]
+    UnclosedLoop {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// The last segment.
+        segment: String,
+        /// Its end.
+        end: At,
+        /// The piece's start.
+        start: At,
+        /// Distance (mm).
+        gap: Mm,
+    },
+    /// Two segments of a piece's boundary cross or touch.
+    #[error(
+        "{file}: piece '{piece}': the boundary crosses itself — segments '{first}' and '{second}' \
+         meet near {at}; a piece must be one simple closed loop"
+    )]
+    SelfIntersection {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// One segment.
+        first: String,
+        /// The other (may equal `first` for a looping cubic).
+        second: String,
+        /// Approximately where.
+        at: At,
+    },
+    /// The loop encloses (almost) no area.
+    #[error(
+        "{file}: piece '{piece}': the loop encloses no area ({area} mm²); a piece must enclose fabric"
+    )]
+    ZeroArea {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// Signed area found.
+        area: Mm,
+    },
+    /// A loop runs clockwise (only for garments built in code; loaders orient loops themselves).
+    #[error(
+        "{file}: piece '{piece}': the loop runs clockwise; loops must run counter-clockwise as seen \
+         from the printed side (the loaders orient them — call `orient` on garments built in code)"
+    )]
+    Clockwise {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+    },
+    /// A seam side that is not `piece.segment`.
+    #[error("{file}: {seam}: {text:?} does not name a segment; write it as \"piece.segment\"")]
+    BadSeamRef {
+        /// Source name.
+        file: String,
+        /// Which seam (`seams[3]`, `stitches[3]`).
+        seam: String,
+        /// What was written.
+        text: String,
+    },
+    /// A seam names a piece that does not exist.
+    #[error("{file}: {seam}: there is no piece '{piece}'; the pieces are {known}")]
+    UnknownPiece {
+        /// Source name.
+        file: String,
+        /// Which seam.
+        seam: String,
+        /// The missing piece.
+        piece: String,
+        /// The pieces there are.
+        known: String,
+    },
+    /// A seam names a segment its piece does not have.
+    #[error("{file}: {seam}: piece '{piece}' has no segment '{segment}'; its segments are {known}")]
+    UnknownSegment {
+        /// Source name.
+        file: String,
+        /// Which seam.
+        seam: String,
+        /// Piece.
+        piece: String,
+        /// The missing segment.
+        segment: String,
+        /// The segments there are.
+        known: String,
+    },
+    /// One segment is in two seams.
+    #[error(
+        "{file}: piece '{piece}', segment '{segment}': the segment is in two seams ({first} and \
+         {second}); a segment is sewn to exactly one other segment — split it into two segments"
+    )]
+    SegmentInTwoSeams {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// Segment.
+        segment: String,
+        /// The first seam.
+        first: String,
+        /// The second seam.
+        second: String,
+    },
+    /// A seam whose two sides are the same segment.
+    #[error(
+        "{file}: {seam}: piece '{piece}', segment '{segment}' is sewn to itself; a seam joins two \
+         different segments (for a dart, give each leg its own segment)"
+    )]
+    SeamToItself {
+        /// Source name.
+        file: String,
+        /// Which seam.
+        seam: String,
+        /// Piece.
+        piece: String,
+        /// Segment.
+        segment: String,
+    },
+}
+
+impl GarmentError {
+    /// A JSON error from serde_json, with its line and column split out of the message.
+    pub(crate) fn json(file: &str, e: &serde_json::Error) -> Self {
+        let (line, column) = (e.line(), e.column());
+        let full = e.to_string();
+        let suffix = format!(" at line {line} column {column}");
+        let message = full.strip_suffix(&suffix).unwrap_or(&full).to_string();
+        GarmentError::Json { file: file.to_string(), line, column, message }
+    }
+}
+
+/// Something suspicious but normal; loading goes on.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Warning {
+    /// The two sides of a seam differ in length by more than 1 %.
+    SeamLengthMismatch {
+        /// Source name.
+        file: String,
+        /// `piece.segment` of side a.
+        a: String,
+        /// `piece.segment` of side b.
+        b: String,
+        /// Length of a (mm).
+        length_a: f64,
+        /// Length of b (mm).
+        length_b: f64,
+        /// |a − b| / max(a, b), in percent.
+        percent: f64,
+    },
+    /// A segment shorter than 1 mm.
+    TinySegment {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// Segment.
+        segment: String,
+        /// Its length (mm).
+        length: f64,
+    },
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Warning::SeamLengthMismatch { file, a, b, length_a, length_b, percent } => write!(
+                f,
+                "{file}: seam {a} – {b}: the sides differ in length by {percent:.2} % ({} mm and {} mm); \
+                 the print follows normalised arclength, so ease and gathers are fine — check it is \
+                 intended",
+                Mm(*length_a),
+                Mm(*length_b)
+            ),
+            Warning::TinySegment { file, piece, segment, length } => write!(
+                f,
+                "{file}: piece '{piece}', segment '{segment}': the segment is only {} mm long; \
+                 meshing will place vertices very close together there",
+                Mm(*length)
+            ),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn millimetres_print_short() {
+        assert_eq!(Mm(10.0).to_string(), "10");
+        assert_eq!(Mm(0.5).to_string(), "0.5");
+        assert_eq!(Mm(12.34567).to_string(), "12.346");
+        assert_eq!(Mm(-0.0001).to_string(), "0");
+        assert_eq!(At(Point::new(500.0, 410.0)).to_string(), "(500, 410)");
+    }
+}
