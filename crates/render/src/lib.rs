@@ -1,3 +1,45 @@
-//! rasterizer, seam allowance, layout, PNG/PDF/SVG/OBJ/glTF writers.
+//! Print-ready output of a parameterized garment: every piece rasterized at a DPI with its seam
+//! allowance and marks, the fabric layout (PNG + PDF), the flat pieces as OBJ and glTF with UVs
+//! into their images, and a preview.
 //!
-//! (Being built: see the module docs as they land.)
+//! Pipeline inside this crate: [`prepare_piece`] (triangles → pixel space, affine maps, boundary
+//! grid) → [`rasterize_piece`] (row bands in parallel, streamed) → [`render_print`] (PNG + PDF
+//! streams in one pass) / [`rasterize_to_rgba`] (small images); [`pack`] lays the cut-line boxes
+//! on the roll; [`layout_pdf`], [`layout_png`], [`preview_png`], [`garment_obj`], [`garment_glb`]
+//! write the files. The only input besides the garment is the [`Parameterization`]
+//! (unseam_param) and a [`Tile`](unseam_wallpaper::Tile) sampler.
+
+mod allowance;
+mod canvas;
+mod error;
+mod font;
+mod frame;
+mod glb;
+mod layout;
+mod marks;
+mod names;
+mod obj;
+mod overview;
+mod pdf;
+mod png_out;
+mod prepared;
+mod print;
+mod rasterize;
+
+pub use allowance::{BoundaryEdge, BoundaryEdges, Nearest};
+pub use canvas::Canvas;
+pub use error::RenderError;
+pub use frame::{MM_PER_INCH, PieceFrame};
+pub use glb::{GlbPiece, garment_glb};
+pub use layout::{Layout, Placed, pack};
+pub use marks::{CUT_WIDTH_MM, Marks, PieceMarks, STITCH_WIDTH_MM};
+pub use names::file_stems;
+pub use obj::{ExportPiece, garment_obj, world_m};
+pub use overview::{LAYOUT_PNG_DPI, PREVIEW_WIDTH_PX, layout_png, prepare_pieces, preview_png};
+pub use pdf::{PT_PER_MM, layout_pdf};
+pub use png_out::{PngRows, encode_png, pixels_per_metre};
+pub use prepared::{
+    MAX_SIDE_PX, PreparedPiece, RasterOptions, RasterTriangle, UvMap, prepare_piece,
+};
+pub use print::{PdfImage, PrintedPiece, render_print};
+pub use rasterize::{RasterStats, rasterize_piece, rasterize_to_rgba};

@@ -1,0 +1,212 @@
+//! The marks overlay of a piece image: the stitch line (thin, dashed), the cut line, notches at
+//! the ends of every seam segment, the piece name and a 10 cm scale bar (to check the print's
+//! physical size with a ruler). `--marks none` switches it off.
+//!
+//! The stitch line is drawn along the mesh boundary (the polyline the print was mapped on; its
+//! chord error against the exact curves is below the mesher's tolerance). The cut line is drawn by
+//! the rasterizer itself, as the outermost band of the allowance, so it is exactly where alpha
+//! ends. Everything else is vector paths in pixel coordinates, stroked once here and filled per
+//! band with tiny-skia; afterwards alpha is restored to the cut piece's, so marks never leak past
+//! the cut line.
+
+use crate::font;
+use crate::prepared::PreparedPiece;
+use kurbo::{Point, Vec2};
+use tiny_skia::{
+    FillRule, Paint, Path, PathBuilder, PixmapMut, Rect, Stroke, StrokeDash, Transform,
+};
+use unseam_garment::Garment;
+
+/// Which marks to draw.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Marks {
+    /// Stitch line, cut line, notches, name, scale bar.
+    #[default]
+    Full,
+    /// Print only.
+    None,
+}
+
+impl std::str::FromStr for Marks {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Marks, String> {
+        match s {
+            "full" => Ok(Marks::Full),
+            "none" => Ok(Marks::None),
+            _ => Err(format!("unknown marks '{s}'; expected 'full' or 'none'")),
+        }
+    }
+}
+
+impl std::fmt::Display for Marks {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Marks::Full => "full",
+            Marks::None => "none",
+        })
+    }
+}
+
+/// Stitch-line stroke width, mm.
+pub const STITCH_WIDTH_MM: f64 = 0.35;
+/// Cut-line width, mm.
+pub const CUT_WIDTH_MM: f64 = 0.5;
+
+/// Precomputed overlay paths of one piece, in its pixel coordinates.
+#[derive(Debug, Clone)]
+pub struct PieceMarks {
+    fills: Vec<(Path, [u8; 4])>,
+    /// Width of the cut line drawn by the rasterizer, pixels (0 = none).
+    pub cut_line_px: f64,
+}
+
+fn paint(c: [u8; 4]) -> Paint<'static> {
+    let mut p = Paint::default();
+    p.set_color_rgba8(c[0], c[1], c[2], c[3]);
+    p.anti_alias = true;
+    p
+}
+
+fn line_path(a: Point, b: Point) -> Option<Path> {
+    let mut pb = PathBuilder::new();
+    pb.move_to(a.x as f32, a.y as f32);
+    pb.line_to(b.x as f32, b.y as f32);
+    pb.finish()
+}
+
+impl PieceMarks {
+    /// The marks of garment piece `piece` on its prepared image.
+    pub fn new(garment: &Garment, piece: usize, prepared: &PreparedPiece) -> PieceMarks {
+        let k = prepared.frame.px_per_mm;
+        let f = prepared.frame;
+        let mut fills = Vec::new();
+        let px_w = |mm: f64| (mm * k).max(1.0) as f32;
+        // Stitch line: dashed 4 mm on, 2 mm off.
+        let mut pb = PathBuilder::new();
+        for lp in &prepared.boundary.loops {
+            for (n, &e) in lp.iter().enumerate() {
+                let edge = &prepared.boundary.edges[e as usize];
+                if n == 0 {
+                    pb.move_to(edge.a.x as f32, edge.a.y as f32);
+                }
+                pb.line_to(edge.b.x as f32, edge.b.y as f32);
+            }
+            pb.close();
+        }
+        if let Some(path) = pb.finish() {
+            let dashed = StrokeDash::new(vec![(4.0 * k) as f32, (2.0 * k) as f32], 0.0)
+                .and_then(|d| path.dash(&d, 1.0));
+            let stroke = Stroke { width: px_w(STITCH_WIDTH_MM), ..Stroke::default() };
+            if let Some(s) = dashed.and_then(|d| d.stroke(&stroke, 1.0)) {
+                fills.push((s, [40, 40, 40, 255]));
+            }
+        }
+        // Notches: at both ends of every seam segment, across the allowance (inward if none).
+        let allowance_mm = prepared.allowance_px / k;
+        let notch_mm = if allowance_mm > 0.0 { 0.6 * allowance_mm } else { -3.0 };
+        let notch = Stroke { width: px_w(0.6), ..Stroke::default() };
+        if let Some(p) = garment.pieces.get(piece) {
+            for (s, seg) in p.boundary.iter().enumerate() {
+                let r = unseam_garment::SegmentRef { piece, segment: s };
+                if garment.seam_of(r).is_none() {
+                    continue;
+                }
+                for t in [0.0, 1.0] {
+                    let q = seg.curve.eval(t);
+                    let d = seg.curve.deriv(t);
+                    let len = d.hypot();
+                    if len == 0.0 {
+                        continue;
+                    }
+                    // CCW loop in mm (y up): outward is to the right of the direction.
+                    let n = Vec2::new(d.y, -d.x) / len;
+                    let a = f.to_px(q);
+                    let b = f.to_px(q + n * notch_mm);
+                    if let Some(s) = line_path(a, b).and_then(|l| l.stroke(&notch, 1.0)) {
+                        fills.push((s, [0, 0, 0, 255]));
+                    }
+                }
+            }
+        }
+        // Name and 10 cm scale bar, centred on the piece's area centroid, on a white card.
+        let (mut area, mut cx, mut cy) = (0.0, 0.0, 0.0);
+        for t in &prepared.triangles {
+            let [a, b, c] = t.corners;
+            let w = 0.5 * (b - a).cross(c - a);
+            area += w;
+            cx += w * (a.x + b.x + c.x) / 3.0;
+            cy += w * (a.y + b.y + c.y) / 3.0;
+        }
+        if area > 0.0 {
+            let c = Point::new(cx / area, cy / area);
+            let dot = (8.0 / 7.0 * k) as f32;
+            let name = prepared.name.to_ascii_uppercase();
+            let name_w = font::text_width_dots(&name) as f32 * dot;
+            let bar_w = (100.0 * k) as f32;
+            let bar_h = (3.0 * k) as f32;
+            let gap = (2.0 * k) as f32;
+            let label_h = font::GLYPH_H as f32 * dot;
+            let card_w = name_w.max(bar_w) + 2.0 * gap;
+            let card_h = 2.0 * label_h + bar_h + 4.0 * gap;
+            let (x0, y0) = (c.x as f32 - card_w / 2.0, c.y as f32 - card_h / 2.0);
+            if let Some(r) = Rect::from_xywh(x0, y0, card_w, card_h) {
+                fills.push((PathBuilder::from_rect(r), [255, 255, 255, 255]));
+            }
+            if let Some(p) = font::text_path(&name, c.x as f32 - name_w / 2.0, y0 + gap, dot) {
+                fills.push((p, [0, 0, 0, 255]));
+            }
+            let bx = c.x as f32 - bar_w / 2.0;
+            let by = y0 + 2.0 * gap + label_h;
+            let mut pb = PathBuilder::new();
+            // Alternate filled centimetres, with a frame, so each cm can be counted.
+            for cm in 0..10 {
+                if cm % 2 == 0 {
+                    if let Some(r) =
+                        Rect::from_xywh(bx + cm as f32 * bar_w / 10.0, by, bar_w / 10.0, bar_h)
+                    {
+                        pb.push_rect(r);
+                    }
+                }
+            }
+            if let Some(p) = pb.finish() {
+                fills.push((p, [0, 0, 0, 255]));
+            }
+            if let Some(frame) = Rect::from_xywh(bx, by, bar_w, bar_h).map(PathBuilder::from_rect) {
+                let st = Stroke { width: px_w(0.3), ..Stroke::default() };
+                if let Some(s) = frame.stroke(&st, 1.0) {
+                    fills.push((s, [0, 0, 0, 255]));
+                }
+            }
+            let label = "10 CM";
+            let lw = font::text_width_dots(label) as f32 * dot;
+            if let Some(p) = font::text_path(label, c.x as f32 - lw / 2.0, by + bar_h + gap, dot) {
+                fills.push((p, [0, 0, 0, 255]));
+            }
+        }
+        PieceMarks { fills, cut_line_px: CUT_WIDTH_MM * k }
+    }
+
+    /// Draw onto one band of straight-alpha RGBA8 rows (`w` × `h`, first row `y0`). Pixels whose
+    /// alpha is 0 (outside the cut line) stay transparent; the others stay opaque.
+    pub fn draw_band(&self, rgba: &mut [u8], w: u32, h: u32, y0: u32) {
+        let outside: Vec<bool> = rgba.chunks_exact(4).map(|p| p[3] == 0).collect();
+        // Opaque pixels are their own premultiplied form and transparent ones are all zero, so
+        // the band is a valid premultiplied pixmap as it is.
+        let Some(mut pm) = PixmapMut::from_bytes(rgba, w, h) else {
+            return;
+        };
+        let tr = Transform::from_translate(0.0, -(y0 as f32));
+        for (path, c) in &self.fills {
+            let b = path.bounds();
+            if b.bottom() < y0 as f32 || b.top() > (y0 + h) as f32 {
+                continue;
+            }
+            pm.fill_path(path, &paint(*c), FillRule::Winding, tr, None);
+        }
+        for (px, out) in rgba.chunks_exact_mut(4).zip(outside) {
+            if out {
+                px.copy_from_slice(&[0, 0, 0, 0]);
+            }
+        }
+    }
+}

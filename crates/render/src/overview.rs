@@ -1,0 +1,134 @@
+//! The two small overview images: `layout.png` (the fabric layout at a low DPI, pHYs set so its
+//! physical size is still exact) and `preview.png` (every piece side by side with its name and a
+//! label "S<n>" at the middle of both sides of seam n, so a sewer can see which edges meet).
+
+use crate::canvas::Canvas;
+use crate::error::RenderError;
+use crate::layout::Layout;
+use crate::png_out::encode_png;
+use crate::prepared::{PreparedPiece, RasterOptions, prepare_piece};
+use crate::rasterize::rasterize_to_rgba;
+use unseam_garment::{ARCLEN_ACCURACY_MM, Garment};
+use unseam_param::Parameterization;
+use unseam_wallpaper::Tile;
+
+/// Resolution of `layout.png`, dpi.
+pub const LAYOUT_PNG_DPI: f64 = 25.0;
+/// Widest row of `preview.png`, pixels.
+pub const PREVIEW_WIDTH_PX: f64 = 2400.0;
+
+/// Prepare every garment piece (in garment order) from its parameterization entry.
+pub fn prepare_pieces(
+    garment: &Garment,
+    param: &Parameterization,
+    options: &RasterOptions,
+) -> Result<Vec<PreparedPiece>, RenderError> {
+    garment
+        .pieces
+        .iter()
+        .map(|gp| {
+            let pp = param
+                .pieces
+                .iter()
+                .find(|p| p.name == gp.name)
+                .ok_or_else(|| RenderError::MissingPiece { piece: gp.name.clone() })?;
+            prepare_piece(pp, gp.bounding_box(), options)
+        })
+        .collect()
+}
+
+/// `layout.png`: the layout at [`LAYOUT_PNG_DPI`], white roll, pieces with their names.
+pub fn layout_png(
+    garment: &Garment,
+    param: &Parameterization,
+    tile: &Tile,
+    layout: &Layout,
+    allowance_mm: f64,
+) -> Result<Vec<u8>, RenderError> {
+    let opts = RasterOptions { dpi: LAYOUT_PNG_DPI, allowance_mm, band_rows: 64 };
+    let small = prepare_pieces(garment, param, &opts)?;
+    let k = LAYOUT_PNG_DPI / 25.4;
+    let mut canvas = Canvas::white(
+        (layout.fabric_width_mm * k).ceil().max(1.0) as u32,
+        (layout.length_mm * k).ceil().max(1.0) as u32,
+    );
+    for placed in &layout.placed {
+        let Some(p) = small.iter().find(|p| p.name == placed.piece) else {
+            continue;
+        };
+        let (rgba, _) = rasterize_to_rgba(p, tile, None)?;
+        let (x, y) = ((placed.x_mm * k).round(), (placed.y_mm * k).round());
+        canvas.blit_over(&rgba, p.frame.width_px, p.frame.height_px, x as i64, y as i64);
+        canvas.outline(
+            x as f32,
+            y as f32,
+            p.frame.width_px as f32,
+            p.frame.height_px as f32,
+            [160, 160, 160],
+        );
+        canvas.label(&p.name, x as f32 + 4.0, y as f32 + 4.0, 2.0, [0, 0, 0]);
+    }
+    encode_png(&canvas.rgba, canvas.width, canvas.height, LAYOUT_PNG_DPI, "layout.png")
+}
+
+/// `preview.png`: all pieces small, side by side in rows, named, with seam labels.
+pub fn preview_png(
+    garment: &Garment,
+    param: &Parameterization,
+    tile: &Tile,
+    allowance_mm: f64,
+) -> Result<Vec<u8>, RenderError> {
+    // A DPI at which the pieces side by side make about two rows of the preview width.
+    let total_mm: f64 = garment
+        .pieces
+        .iter()
+        .map(|p| {
+            let (a, b) = p.bounding_box();
+            b.x - a.x + 2.0 * allowance_mm
+        })
+        .sum();
+    let dpi = (2.0 * PREVIEW_WIDTH_PX / (total_mm.max(1.0) / 25.4)).clamp(5.0, 40.0);
+    let opts = RasterOptions { dpi, allowance_mm, band_rows: 64 };
+    let small = prepare_pieces(garment, param, &opts)?;
+    let gap = 24.0;
+    let label_h = 24.0;
+    // Place in rows.
+    let mut places = Vec::with_capacity(small.len());
+    let (mut x, mut y, mut row_h, mut width) = (gap, gap + label_h, 0.0f64, 0.0f64);
+    for p in &small {
+        let (w, h) = (p.frame.width_px as f64, p.frame.height_px as f64);
+        if x > gap && x + w > PREVIEW_WIDTH_PX {
+            x = gap;
+            y += row_h + gap + label_h;
+            row_h = 0.0;
+        }
+        places.push((x, y));
+        x += w + gap;
+        width = width.max(x);
+        row_h = row_h.max(h);
+    }
+    let mut canvas = Canvas::white(width.ceil() as u32, (y + row_h + gap).ceil() as u32);
+    for (p, &(x, y)) in small.iter().zip(&places) {
+        let (rgba, _) = rasterize_to_rgba(p, tile, None)?;
+        canvas.blit_over(&rgba, p.frame.width_px, p.frame.height_px, x as i64, y as i64);
+        canvas.label(&p.name, x as f32, (y - label_h + 4.0) as f32, 2.0, [0, 0, 0]);
+    }
+    for (n, seam) in garment.seams.iter().enumerate() {
+        let text = format!("S{}", n + 1);
+        for side in [seam.a, seam.b] {
+            let seg = garment.segment(side);
+            let q = seg.curve.point_at_normalized_arclen(0.5, ARCLEN_ACCURACY_MM);
+            let (p, &(x, y)) = (&small[side.piece], &places[side.piece]);
+            let c = p.frame.to_px(q);
+            let tw = crate::font::text_width_dots(&text) as f64 * 2.0;
+            canvas.label(
+                &text,
+                (x + c.x - tw / 2.0) as f32,
+                (y + c.y - 7.0) as f32,
+                2.0,
+                [180, 0, 0],
+            );
+        }
+    }
+    encode_png(&canvas.rgba, canvas.width, canvas.height, dpi, "preview.png")
+}

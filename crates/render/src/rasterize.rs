@@ -1,0 +1,188 @@
+//! The rasterizer: one piece image, RGBA8, streamed in row bands.
+//!
+//! Per band, every triangle binned there writes its index into the pixels whose centres it covers;
+//! then every pixel takes its pattern point from its triangle's affine map (= barycentric
+//! interpolation of the corner pattern points) and its colour from [`Tile::sample`] with that
+//! map's columns as the footprint. A pixel covered by no triangle but within the allowance of the
+//! boundary takes the extended map of the nearest boundary edge ([`crate::allowance`]); any other
+//! pixel is transparent. So alpha is 255 exactly on the cut piece and 0 elsewhere.
+//!
+//! Fill rule: a pixel centre strictly inside a triangle is covered by it; one exactly on an edge
+//! a→b is covered when d = b − a has d.y > 0, or d.y = 0 and d.x < 0. That is the test for the
+//! centre nudged by (−ε, −ε²), so every centre inside the mesh is covered by exactly one triangle,
+//! even at shared vertices. "Exactly on" is decided exactly: the float edge function is trusted
+//! only beyond a bound on its rounding error, and otherwise the sign comes from the exact
+//! `orient2d` predicate (which is antisymmetric, so the two triangles of a shared edge agree).
+//!
+//! Bands are rendered in parallel (rayon) a few at a time and handed to the sink in order, so
+//! memory holds `2 × threads` bands (4 bytes of triangle index + 4 of colour per pixel) however
+//! large the image is.
+
+use crate::error::RenderError;
+use crate::marks::PieceMarks;
+use crate::prepared::PreparedPiece;
+use kurbo::Point;
+use rayon::prelude::*;
+use unseam_geom::{Orientation, orient2d};
+use unseam_wallpaper::Tile;
+
+const NONE: u32 = u32::MAX;
+
+/// What a rasterization did.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RasterStats {
+    /// Pixels in the image.
+    pub pixels: u64,
+    /// Pixels inside the stitch line (covered by a triangle).
+    pub inside_px: u64,
+    /// Pixels in the seam allowance.
+    pub allowance_px: u64,
+}
+
+impl RasterStats {
+    fn add(&mut self, o: RasterStats) {
+        self.pixels += o.pixels;
+        self.inside_px += o.inside_px;
+        self.allowance_px += o.allowance_px;
+    }
+}
+
+/// Colour of the cut line drawn by the marks overlay.
+const CUT_LINE: [u8; 4] = [0, 0, 0, 255];
+
+/// Exact-when-needed side test of the centre `p` against edge a→b (true = covered side).
+#[inline]
+fn covers(a: Point, b: Point, p: Point) -> bool {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let (t1, t2) = (dx * (p.y - a.y), dy * (p.x - a.x));
+    let e = t1 - t2;
+    // |rounding error| ≤ 3·2⁻⁵³·(|t1| + |t2|) for this expression; 1e-12 is far above it.
+    let bound = 1e-12 * (t1.abs() + t2.abs());
+    if e > bound {
+        return true;
+    }
+    if e < -bound {
+        return false;
+    }
+    match orient2d(a, b, p) {
+        Orientation::Left => true,
+        Orientation::Right => false,
+        Orientation::On => dy > 0.0 || (dy == 0.0 && dx < 0.0),
+    }
+}
+
+/// Render band `band` (rows `band·band_rows ..`) into RGBA8 straight-alpha bytes.
+fn render_band(
+    piece: &PreparedPiece,
+    tile: &Tile,
+    marks: Option<&PieceMarks>,
+    band: usize,
+) -> (Vec<u8>, RasterStats) {
+    let w = piece.frame.width_px as usize;
+    let y0 = band as u32 * piece.band_rows;
+    let h = piece.band_rows.min(piece.frame.height_px - y0) as usize;
+    let mut ids = vec![NONE; w * h];
+    for &t in &piece.bins[band] {
+        let tri = &piece.triangles[t as usize];
+        let [c0, c1, c2] = tri.corners;
+        let x_lo = c0.x.min(c1.x).min(c2.x);
+        let x_hi = c0.x.max(c1.x).max(c2.x);
+        let y_lo = c0.y.min(c1.y).min(c2.y);
+        let y_hi = c0.y.max(c1.y).max(c2.y);
+        let i0 = (x_lo - 0.5).ceil().max(0.0) as usize;
+        let i1 = ((x_hi - 0.5).floor() as i64).min(w as i64 - 1);
+        let j0 = ((y_lo - 0.5).ceil() as i64).max(y0 as i64);
+        let j1 = ((y_hi - 0.5).floor() as i64).min(y0 as i64 + h as i64 - 1);
+        if i1 < i0 as i64 || j1 < j0 {
+            continue;
+        }
+        for j in j0..=j1 {
+            let row = (j as usize - y0 as usize) * w;
+            let py = j as f64 + 0.5;
+            for i in i0..=i1 as usize {
+                let p = Point::new(i as f64 + 0.5, py);
+                if covers(c0, c1, p) && covers(c1, c2, p) && covers(c2, c0, p) {
+                    ids[row + i] = t;
+                }
+            }
+        }
+    }
+    let mut rgba = vec![0u8; w * h * 4];
+    let mut stats = RasterStats { pixels: (w * h) as u64, ..RasterStats::default() };
+    let cut_w = marks.map_or(0.0, |m| m.cut_line_px);
+    for r in 0..h {
+        let py = (y0 as usize + r) as f64 + 0.5;
+        for i in 0..w {
+            let k = r * w + i;
+            let p = Point::new(i as f64 + 0.5, py);
+            let colour = if ids[k] != NONE {
+                stats.inside_px += 1;
+                let m = &piece.triangles[ids[k] as usize].map;
+                tile.sample(m.at(p), m.dx, m.dy)
+            } else if let Some(n) = piece.boundary.nearest(p) {
+                stats.allowance_px += 1;
+                if cut_w > 0.0 && n.dist >= piece.allowance_px - cut_w {
+                    CUT_LINE
+                } else {
+                    match piece.boundary.extension(p, n, &piece.triangles) {
+                        Some(m) => tile.sample(m.at(p), m.dx, m.dy),
+                        None => CUT_LINE,
+                    }
+                }
+            } else {
+                continue;
+            };
+            // The print is opaque; the sampler's alpha is ignored inside the cut piece.
+            rgba[4 * k..4 * k + 4].copy_from_slice(&[colour[0], colour[1], colour[2], 255]);
+        }
+    }
+    if let Some(m) = marks {
+        m.draw_band(&mut rgba, w as u32, h as u32, y0);
+    }
+    (rgba, stats)
+}
+
+/// Rasterize `piece`, handing each band's RGBA8 rows to `sink(first_row, rows, bytes)` in order.
+pub fn rasterize_piece<S>(
+    piece: &PreparedPiece,
+    tile: &Tile,
+    marks: Option<&PieceMarks>,
+    mut sink: S,
+) -> Result<RasterStats, RenderError>
+where
+    S: FnMut(u32, u32, &[u8]) -> Result<(), RenderError>,
+{
+    let n = piece.bins.len();
+    let batch = 2 * rayon::current_num_threads().max(1);
+    let mut stats = RasterStats::default();
+    let mut start = 0;
+    while start < n {
+        let end = (start + batch).min(n);
+        let bands: Vec<(Vec<u8>, RasterStats)> =
+            (start..end).into_par_iter().map(|b| render_band(piece, tile, marks, b)).collect();
+        for (b, (bytes, s)) in (start..end).zip(bands) {
+            let y0 = b as u32 * piece.band_rows;
+            let rows = (bytes.len() / 4 / piece.frame.width_px as usize) as u32;
+            stats.add(s);
+            sink(y0, rows, &bytes)?;
+        }
+        start = end;
+    }
+    Ok(stats)
+}
+
+/// Rasterize `piece` into one RGBA8 buffer (row-major from the top). For small images (previews,
+/// layout, textures); print-size images should stream through [`rasterize_piece`].
+pub fn rasterize_to_rgba(
+    piece: &PreparedPiece,
+    tile: &Tile,
+    marks: Option<&PieceMarks>,
+) -> Result<(Vec<u8>, RasterStats), RenderError> {
+    let f = piece.frame;
+    let mut out = Vec::with_capacity(f.width_px as usize * f.height_px as usize * 4);
+    let stats = rasterize_piece(piece, tile, marks, |_, _, bytes| {
+        out.extend_from_slice(bytes);
+        Ok(())
+    })?;
+    Ok((out, stats))
+}
