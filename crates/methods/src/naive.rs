@@ -1,1 +1,63 @@
-//! The naive baseline (being built).
+//! The naive baseline: every piece cut from ordinary printed yardage.
+//!
+//! This is what a garment gets today when its pieces are laid on a printed bolt and cut: the
+//! print runs straight along the fabric's grain in every piece, at its nominal size, and
+//! nothing relates one piece's print to its neighbour's across a seam. Every comparison starts
+//! from it (thesis ch. 1: seam breaks of the order of the tile size).
+//!
+//! Layout: pieces in garment order are placed side by side along the bolt (+x), each shifted so
+//! its exact bounding box starts at the running cursor, with [`NAIVE_GAP_MM`] between pieces;
+//! rotation 0 (the garment model carries no grainline, so the grain is the pattern's y axis).
+//! The pattern point of a mm point is then uv = (xy − piece_min + (cursor, 0)) / tile_mm — a
+//! translation and a uniform scale, so scale is 1 and the conformal ratio 1 everywhere, no
+//! triangle flips, and the pieces do not share pattern (each sits on its own stretch of
+//! yardage, as when cut).
+
+use unseam_garment::Garment;
+use unseam_mesh::GarmentMesh;
+use unseam_param::{Parameterization, PieceParam};
+use unseam_wallpaper::Group;
+
+/// Gap between neighbouring pieces on the yardage, mm.
+pub const NAIVE_GAP_MM: f64 = 20.0;
+
+/// Map every piece of `mesh` (one per garment piece, in garment order) as cut from yardage.
+pub fn naive(
+    garment: &Garment,
+    mesh: &GarmentMesh,
+    group: &Group,
+    tile_mm: f64,
+) -> Parameterization {
+    let mut cursor = 0.0;
+    let pieces = garment
+        .pieces
+        .iter()
+        .zip(&mesh.pieces)
+        .map(|(piece, pm)| {
+            let (min, max) = piece.bounding_box();
+            // The translation taking the piece's box corner to its place on the bolt.
+            let offset = kurbo::Vec2::new(cursor - min.x, -min.y);
+            cursor += (max.x - min.x) + NAIVE_GAP_MM;
+            let uv = pm
+                .triangles
+                .iter()
+                .map(|t| {
+                    t.map(|i| ((pm.vertices[i as usize] + offset).to_vec2() / tile_mm).to_point())
+                })
+                .collect();
+            PieceParam {
+                name: piece.name.clone(),
+                vertices: pm.vertices.clone(),
+                triangles: pm.triangles.clone(),
+                uv,
+            }
+        })
+        .collect();
+    Parameterization {
+        method: "naive".into(),
+        group: group.name,
+        lattice: group.lattice,
+        tile_mm,
+        pieces,
+    }
+}

@@ -1,3 +1,35 @@
-//! independent quality metrics: seam continuity, distortion, flips, coverage.
+//! Independent quality metrics of a parameterization: seam continuity modulo the wallpaper
+//! group (C0 in mm, C1 as a relative Jacobian jump), per-triangle distortion (scale and
+//! conformal ratio from the singular values of the Jacobian), flipped triangles, coverage and
+//! boundary fidelity — and the report files (JSON, HTML, seam strips, heat maps).
 //!
-//! (Being built: see the module docs as they land.)
+//! Everything is computed from the [`Garment`](unseam_garment::Garment), the
+//! [`Parameterization`](unseam_param::Parameterization) and the
+//! [`Group`](unseam_wallpaper::Group) alone: the mesh boundary is rediscovered from the
+//! triangles, seam vertices by projection onto the exact curves. A method cannot grade itself.
+//! `docs/parameterization.md` defines every number.
+
+mod arclen;
+mod boundary;
+mod distortion;
+mod fidelity;
+mod grid;
+mod locate;
+mod metrics;
+pub mod report;
+mod seam;
+mod stats;
+mod text;
+
+pub use arclen::{ArcCurve, Frame};
+pub use boundary::{BoundaryEdge, BoundaryHit, MeshBoundary};
+pub use distortion::{TriangleDistortion, count_flips, triangle_distortion};
+pub use fidelity::boundary_fidelity;
+pub use locate::{Located, TriangleLocator};
+pub use metrics::{
+    Metrics, MetricsError, OverallMetrics, PieceMetrics, SeamMetrics, evaluate, try_evaluate,
+};
+pub use report::{Report, RunInfo, report_files, report_json};
+pub use seam::{MIN_SEAM_SAMPLES, ON_SEAM_MM, SeamSample, SeamSide, measure_seam};
+pub use stats::Distribution;
+pub use text::{metrics_summary, metrics_table};

@@ -1,0 +1,157 @@
+//! `report.html`: one static page (inline style, no scripts, no network) with the summary
+//! tables, every seam strip and every heat map, linked by relative paths.
+
+use super::heatmap::{CONFORMAL_TOP, conformal_colour};
+use super::{RunInfo, heat_map_path, strip_path};
+use crate::metrics::Metrics;
+use crate::stats::Distribution;
+use std::fmt::Write;
+use unseam_garment::Garment;
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn url(p: &std::path::Path) -> String {
+    // Relative paths with '/' separators; names are [A-Za-z0-9_.~-], safe in a URL.
+    p.components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
+fn d3(d: &Option<Distribution>) -> String {
+    d.map_or("–".into(), |d| format!("{:.3} / {:.3} / {:.3}", d.median, d.p95, d.max))
+}
+
+/// The page.
+pub fn report_html(
+    garment: &Garment,
+    m: &Metrics,
+    run: &RunInfo,
+    strips: &[String],
+    maps: &[String],
+) -> String {
+    let mut h = String::new();
+    let title = format!("unseam report: {} ({})", esc(&garment.name), esc(&m.method));
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{title}</title>\n\
+         <style>body{{font-family:sans-serif;margin:2em;max-width:1400px}}\
+         table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #ccc;padding:3px 8px}}\
+         td.n{{text-align:right;font-variant-numeric:tabular-nums}}th{{background:#eee}}\
+         .over{{color:#b00;font-weight:bold}}img{{max-width:100%;border:1px solid #999}}\
+         figure{{margin:1em 0}}figcaption{{font-size:90%;color:#333}}</style></head><body>\n\
+         <h1>{title}</h1>\n"
+    );
+    let o = &m.overall;
+    let _ = writeln!(
+        h,
+        "<p>Group <b>{}</b>, tile {} mm. Seams: C0 max <b>{:.3} mm</b>, mean {:.3} mm; \
+         C1 mean {:.3}. Flipped triangles: <b>{}</b>. Coverage {:.5}. Boundary fidelity {:.4} mm.</p>",
+        esc(&m.group),
+        m.tile_mm,
+        o.c0_max_mm,
+        o.c0_mean_mm,
+        o.c1_mean,
+        o.flipped,
+        o.coverage,
+        o.boundary_max_mm
+    );
+    for p in &m.problems {
+        let _ = writeln!(h, "<p class=\"over\">Problem: {}</p>", esc(p));
+    }
+    h.push_str("<h2>Seams</h2>\n<p>C0: distance between the two sides' pattern points modulo the group, \
+        in mm of fabric. C1: relative jump of the print's Jacobian across the seam (0 = smooth).</p>\n\
+        <table><tr><th>seam</th><th>C0 max mm</th><th>C0 mean mm</th><th>at s</th><th>C1 mean</th>\
+        <th>C1 max</th><th>samples</th></tr>\n");
+    for s in &m.seams {
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td class=\"n\">{:.4}</td><td class=\"n\">{:.4}</td><td class=\"n\">{:.3}</td>\
+             <td class=\"n\">{:.4}</td><td class=\"n\">{:.4}</td><td class=\"n\">{}</td></tr>",
+            esc(&s.name),
+            s.c0_max_mm,
+            s.c0_mean_mm,
+            s.c0_max_at_s,
+            s.c1_mean,
+            s.c1_max,
+            s.samples
+        );
+    }
+    h.push_str(
+        "</table>\n<h2>Pieces</h2>\n<p>Scale √(σ1σ2) (1 = tile at nominal size) and conformal \
+        ratio σ1/σ2 (1 = undistorted), area-weighted median / p95 / max.</p>\n\
+        <table><tr><th>piece</th><th>triangles</th><th>scale</th><th>conformal</th><th>flipped</th>\
+        <th>coverage</th><th>boundary mm</th></tr>\n",
+    );
+    for p in &m.pieces {
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>\
+             <td class=\"n\">{}</td><td class=\"n\">{:.5}</td><td class=\"n\">{:.4}</td></tr>",
+            esc(&p.name),
+            p.triangles,
+            d3(&p.scale),
+            d3(&p.conformal),
+            p.flipped,
+            p.coverage,
+            p.curve_to_mesh_mm.max(p.mesh_to_curve_mm)
+        );
+    }
+    h.push_str("</table>\n");
+    h.push_str(
+        "<h2>Seam strips</h2>\n<p>Each strip shows the seam as sewn: side a above the line \
+        (marked by the ticks at both ends), side b below, glued along the seam. A continuous print \
+        runs straight through; a break shows as a shift or turn at the line. Grey checker: outside \
+        the piece.</p>\n",
+    );
+    for name in strips {
+        let c0 = m.seams.iter().find(|s| &s.name == name).map_or("–".into(), |s| {
+            format!("C0 max {:.3} mm, C1 mean {:.3}", s.c0_max_mm, s.c1_mean)
+        });
+        let _ = writeln!(
+            h,
+            "<figure><img src=\"{}\" alt=\"seam strip {n}\"><figcaption>{n}: {c0}</figcaption></figure>",
+            esc(&url(&strip_path(name))),
+            n = esc(name)
+        );
+    }
+    let _ = write!(
+        h,
+        "<h2>Distortion heat maps</h2>\n<p>Conformal ratio per triangle, log scale: \
+         <span style=\"background:rgb({},{},{});color:#fff;padding:0 4px\">1</span> to \
+         <span style=\"background:rgb({},{},{});padding:0 4px\">{CONFORMAL_TOP}+</span>; \
+         magenta = flipped, black = degenerate.</p>\n",
+        conformal_colour(1.0)[0],
+        conformal_colour(1.0)[1],
+        conformal_colour(1.0)[2],
+        conformal_colour(CONFORMAL_TOP)[0],
+        conformal_colour(CONFORMAL_TOP)[1],
+        conformal_colour(CONFORMAL_TOP)[2],
+    );
+    for name in maps {
+        let _ = writeln!(
+            h,
+            "<figure><img src=\"{}\" alt=\"heat map {n}\"><figcaption>{n}</figcaption></figure>",
+            esc(&url(&heat_map_path(name))),
+            n = esc(name)
+        );
+    }
+    if !run.timings_s.is_empty() {
+        h.push_str("<h2>Timings</h2>\n<table><tr><th>stage</th><th>seconds</th></tr>\n");
+        for (stage, t) in &run.timings_s {
+            let _ = writeln!(h, "<tr><td>{}</td><td class=\"n\">{t:.3}</td></tr>", esc(stage));
+        }
+        h.push_str("</table>\n");
+    }
+    if !run.warnings.is_empty() {
+        h.push_str("<h2>Warnings</h2>\n<ul>\n");
+        for w in &run.warnings {
+            let _ = writeln!(h, "<li>{}</li>", esc(w));
+        }
+        h.push_str("</ul>\n");
+    }
+    h.push_str("</body></html>\n");
+    h
+}

@@ -1,0 +1,143 @@
+//! Plain-text views of [`Metrics`]: the aligned table `unseam check` prints and the short
+//! summary `unseam run` prints.
+
+use crate::metrics::Metrics;
+use crate::stats::Distribution;
+use std::fmt::Write;
+
+fn dist(d: &Option<Distribution>) -> [String; 3] {
+    match d {
+        Some(d) => [format!("{:.3}", d.median), format!("{:.3}", d.p95), format!("{:.3}", d.max)],
+        None => ["-".into(), "-".into(), "-".into()],
+    }
+}
+
+/// Render rows as columns padded to their widest cell; the first column left-aligned, the rest
+/// right-aligned.
+fn table(rows: &[Vec<String>]) -> String {
+    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let width: Vec<usize> = (0..cols)
+        .map(|c| rows.iter().filter_map(|r| r.get(c)).map(|s| s.chars().count()).max().unwrap_or(0))
+        .collect();
+    let mut out = String::new();
+    for r in rows {
+        let mut line = String::new();
+        for (c, cell) in r.iter().enumerate() {
+            let pad = width[c] - cell.chars().count();
+            if c == 0 {
+                line.push_str(cell);
+                line.push_str(&" ".repeat(pad));
+            } else {
+                line.push_str("  ");
+                line.push_str(&" ".repeat(pad));
+                line.push_str(cell);
+            }
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+/// The full table: one row per seam, then one row per piece, then the overall figures.
+pub fn metrics_table(m: &Metrics, max_seam_mm: f64) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "method {}, group {}, tile {} mm", m.method, m.group, m.tile_mm);
+    let mut rows = vec![
+        ["seam", "C0 max mm", "C0 mean mm", "C1 mean", "C1 max", "samples", ""]
+            .map(String::from)
+            .to_vec(),
+    ];
+    for s in &m.seams {
+        rows.push(vec![
+            s.name.clone(),
+            format!("{:.4}", s.c0_max_mm),
+            format!("{:.4}", s.c0_mean_mm),
+            format!("{:.4}", s.c1_mean),
+            format!("{:.4}", s.c1_max),
+            s.samples.to_string(),
+            if s.c0_max_mm <= max_seam_mm { "ok".into() } else { "OVER".into() },
+        ]);
+    }
+    out.push('\n');
+    out.push_str(&table(&rows));
+    let mut rows = vec![
+        [
+            "piece",
+            "tris",
+            "scale med",
+            "scale p95",
+            "scale max",
+            "conf med",
+            "conf p95",
+            "conf max",
+            "flipped",
+            "coverage",
+            "boundary mm",
+        ]
+        .map(String::from)
+        .to_vec(),
+    ];
+    for p in &m.pieces {
+        let [sm, sp, sx] = dist(&p.scale);
+        let [cm, cp, cx] = dist(&p.conformal);
+        rows.push(vec![
+            p.name.clone(),
+            p.triangles.to_string(),
+            sm,
+            sp,
+            sx,
+            cm,
+            cp,
+            cx,
+            p.flipped.to_string(),
+            format!("{:.5}", p.coverage),
+            format!("{:.4}", p.curve_to_mesh_mm.max(p.mesh_to_curve_mm)),
+        ]);
+    }
+    let o = &m.overall;
+    let [sm, sp, sx] = dist(&o.scale);
+    let [cm, cp, cx] = dist(&o.conformal);
+    rows.push(vec![
+        "(all)".into(),
+        m.pieces.iter().map(|p| p.triangles).sum::<usize>().to_string(),
+        sm,
+        sp,
+        sx,
+        cm,
+        cp,
+        cx,
+        o.flipped.to_string(),
+        format!("{:.5}", o.coverage),
+        format!("{:.4}", o.boundary_max_mm),
+    ]);
+    out.push('\n');
+    out.push_str(&table(&rows));
+    for p in &m.problems {
+        let _ = writeln!(out, "problem: {p}");
+    }
+    out
+}
+
+/// A few lines for the end of a run.
+pub fn metrics_summary(m: &Metrics) -> String {
+    let o = &m.overall;
+    let conf = o.conformal.map_or("-".into(), |d| format!("{:.3}", d.p95));
+    let scale = o.scale.map_or("-".into(), |d| format!("{:.3}", d.median));
+    let mut s = format!(
+        "seams: C0 max {:.3} mm, mean {:.3} mm; C1 mean {:.3}\n\
+         print: scale median {scale}, conformal p95 {conf}; {} flipped triangles; coverage {:.4}\n",
+        o.c0_max_mm, o.c0_mean_mm, o.c1_mean, o.flipped, o.coverage
+    );
+    if let Some(w) = m.seams.iter().max_by(|a, b| a.c0_max_mm.total_cmp(&b.c0_max_mm)) {
+        let _ = writeln!(
+            s,
+            "worst seam: {} ({:.3} mm at s = {:.3})",
+            w.name, w.c0_max_mm, w.c0_max_at_s
+        );
+    }
+    for p in &m.problems {
+        let _ = writeln!(s, "problem: {p}");
+    }
+    s
+}
