@@ -84,3 +84,188 @@ fn measurement_table() {
         }
     }
 }
+
+/// A random positive definite matrix BᵀB + εI of order k.
+fn pd_matrix(k: usize, entries: &[f64]) -> SymMatrix {
+    let mut h = SymMatrix::zeros(k);
+    for i in 0..k {
+        for j in 0..k {
+            let v: f64 = (0..k).map(|l| entries[l * k + i] * entries[l * k + j]).sum();
+            h.add(i, j, v + if i == j { 0.05 } else { 0.0 });
+        }
+    }
+    h
+}
+
+/// Every integer vector in [−r, r]^k.
+fn box_points(k: usize, r: i64) -> Vec<Vec<i64>> {
+    let mut out = vec![vec![]];
+    for _ in 0..k {
+        out = out
+            .into_iter()
+            .flat_map(|v| {
+                (-r..=r).map(move |x| {
+                    let mut w = v.clone();
+                    w.push(x);
+                    w
+                })
+            })
+            .collect();
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Schnorr–Euchner over the LLL-reduced basis matches brute force over a box that surely
+    /// holds the optimum (the centre lies within ±2 and the optimum within a few units of it).
+    #[test]
+    fn closest_lattice_point_matches_brute_force(
+        k in 1usize..4,
+        entries in proptest::collection::vec(-2.0f64..2.0, 9),
+        centre in proptest::collection::vec(-2.0f64..2.0, 3),
+    ) {
+        let h = pd_matrix(k, &entries);
+        let c = &centre[..k];
+        let got = closest_lattice_point(&h, c, SearchBudget::default());
+        prop_assert_eq!(got.solver, Solver::Exact);
+        let best = box_points(k, 8).iter().map(|z| objective(&h, c, z)).fold(f64::INFINITY, f64::min);
+        prop_assert!(got.objective <= best + 1e-9 * (1.0 + best), "{} > {}", got.objective, best);
+    }
+
+    /// The mixed solver's optimum equals the brute-force minimum over the integers of the
+    /// closed-form continuous optimum, and its lower bound is below it.
+    #[test]
+    fn mixed_least_squares_matches_brute_force(
+        coef in proptest::collection::vec(-1.5f64..1.5, 30),
+        consts in proptest::collection::vec(-3.0f64..3.0, 6),
+    ) {
+        // 6 rows, 2 continuous, 2 integer unknowns.
+        let rows: Vec<Row> = (0..6)
+            .map(|r| Row {
+                weight: 1.0 + r as f64 * 0.3,
+                cont: vec![(0, coef[5 * r]), (1, coef[5 * r + 1])],
+                int: vec![(0, coef[5 * r + 2]), (1, coef[5 * r + 3] + 0.5)],
+                constant: consts[r],
+            })
+            .collect();
+        let sol = solve_mixed(2, 2, &rows, SearchBudget::default());
+        let mut best = f64::INFINITY;
+        for z in box_points(2, 12) {
+            // The continuous optimum for this z: solve_mixed with the integers as constants.
+            let fixed: Vec<Row> = rows
+                .iter()
+                .map(|r| Row {
+                    weight: r.weight,
+                    cont: r.cont.clone(),
+                    int: vec![],
+                    constant: r.constant + r.int.iter().map(|&(j, b)| b * z[j] as f64).sum::<f64>(),
+                })
+                .collect();
+            let s = solve_mixed(2, 0, &fixed, SearchBudget::default());
+            best = best.min(evaluate(&fixed, &s.x, &[]));
+        }
+        prop_assert!(sol.objective <= best + 1e-7 * (1.0 + best), "{} > {}", sol.objective, best);
+        prop_assert!(sol.lower_bound <= sol.objective + 1e-9);
+    }
+
+    /// Rotation sync on random small piece–seam graphs (cycles, darts, reflections) matches brute
+    /// force over every seam's integer in [−3, 3].
+    #[test]
+    fn rotation_sync_matches_brute_force(
+        ends in proptest::collection::vec((0usize..3, 0usize..3, any::<bool>()), 1..5),
+        betas in proptest::collection::vec(-3.0f64..3.0, 5),
+        weights in proptest::collection::vec(0.2f64..3.0, 5),
+    ) {
+        let edges: Vec<RotationEdge> = ends
+            .iter()
+            .enumerate()
+            .map(|(i, &(a, b, reflect))| RotationEdge { a, b, reflect, beta: betas[i], weight: weights[i] })
+            .collect();
+        let got = sync_rotations(3, &edges, SearchBudget::default());
+        prop_assert_eq!(got.solver, Solver::Exact);
+        let q = std::f64::consts::FRAC_PI_2;
+        let mut best = f64::INFINITY;
+        for d in box_points(edges.len(), 3) {
+            let rows: Vec<Row> = edges
+                .iter()
+                .zip(&d)
+                .map(|(e, &d)| {
+                    let sigma = if e.reflect { -1.0 } else { 1.0 };
+                    let cont = if e.a == e.b { vec![(e.a, 1.0 - sigma)] } else { vec![(e.a, 1.0), (e.b, -sigma)] };
+                    Row { weight: e.weight, cont, int: vec![], constant: e.beta - q * d as f64 }
+                })
+                .collect();
+            let s = solve_mixed(3, 0, &rows, SearchBudget::default());
+            best = best.min(evaluate(&rows, &s.x, &[]));
+        }
+        prop_assert!(got.objective <= best + 1e-7 * (1.0 + best), "{} > {}", got.objective, best);
+    }
+}
+
+#[test]
+fn refuses_groups_without_fourfold_rotations() {
+    let g = garment("tshirt");
+    let err = shape(&g, &Group::new(GroupName::P6), 50.0, &ShapeOptions::default()).err();
+    let msg = err.map(|e| e.to_string()).unwrap_or_default();
+    assert!(msg.contains("p4, p4m, p4g") && msg.contains("sixfold"), "{msg}");
+}
+
+/// On every shared garment with every 4-fold group at ~5 tiles across: every seam continuous to
+/// 0.01 mm (modulo the group, measured independently), both integer stages exact, and the
+/// transfer variant's C1 jump below the fixed variant's. Folds are either absent or the method
+/// fails with a typed error (checked by the default options).
+#[test]
+fn seams_are_continuous_on_every_garment_and_group() {
+    for name in GARMENTS {
+        let g = garment(name);
+        let tile = tile_for(&g, 5.0);
+        for group in [GroupName::P4, GroupName::P4m, GroupName::P4g] {
+            let grp = Group::new(group);
+            let measure = |seams| {
+                let opts = ShapeOptions { seams, allow_folds: true, ..ShapeOptions::default() };
+                let r =
+                    shape(&g, &grp, tile, &opts).unwrap_or_else(|e| panic!("{name} {group}: {e}"));
+                let m = unseam_metrics::evaluate(&g, &r.parameterization, &grp);
+                (r, m)
+            };
+            let (r, m) = measure(SeamMode::Transfer);
+            let (_, fixed) = measure(SeamMode::Fixed);
+            assert_eq!(r.report.rotation.solver, Solver::Exact, "{name} {group}");
+            assert_eq!(r.report.translation.solver, Solver::Exact, "{name} {group}");
+            let unmatched: Vec<String> =
+                r.report.unmatched_seams.iter().map(|u| format!("{}~{}", u.a, u.b)).collect();
+            for s in &m.seams {
+                if unmatched.contains(&s.name) {
+                    continue;
+                }
+                assert!(
+                    s.c0_max_mm <= 0.01,
+                    "{name} {group}: seam {} C0 {} mm",
+                    s.name,
+                    s.c0_max_mm
+                );
+            }
+            if group == GroupName::P4 && name == "shirt_lapel" {
+                assert_eq!(unmatched.len(), 4, "the 4 right-to-wrong collar seams are reported");
+            } else {
+                assert!(unmatched.is_empty(), "{name} {group}: {unmatched:?}");
+            }
+            assert!(
+                r.report.folds_first_solve == 0 || !r.report.repairs.is_empty(),
+                "{name} {group}: folds must trigger the repair"
+            );
+            assert!(
+                m.overall.c1_mean < fixed.overall.c1_mean,
+                "{name} {group}: C1 with transfer {} not below fixed {}",
+                m.overall.c1_mean,
+                fixed.overall.c1_mean
+            );
+            match shape(&g, &grp, tile, &ShapeOptions::default()) {
+                Ok(ok) => assert_eq!(ok.report.folds_final, 0),
+                Err(e) => assert!(e.to_string().contains("folds"), "{name} {group}: {e}"),
+            }
+        }
+    }
+}

@@ -218,6 +218,11 @@ pub enum ShapeError {
     },
 }
 
+/// Rounds of local fold repair.
+pub const REPAIR_ROUNDS: usize = 6;
+/// Pinning radius per repair round, in mesh spacings.
+pub const REPAIR_RADIUS_SPACINGS: f64 = 3.0;
+
 /// Where a segment's samples sit in a piece's boundary.
 struct SegmentSamples {
     /// Boundary index of the segment's start corner.
@@ -537,22 +542,55 @@ pub fn shape_on_mesh(
     let mut folds = count_folds(&uv);
     let folds_first_solve: usize = folds.iter().sum();
     let mut repairs = Vec::new();
-    if folds_first_solve > 0 && opts.free_boundary == FreeBoundary::Natural {
-        let mut pinned = roles.clone();
+    // Repair: around every folded triangle, pin the boundary vertices within a radius (seam
+    // vertices at their placed seam curve, i.e. locally the fixed variant; unsewn ones at their
+    // carried shape) and solve again, widening the radius each round. The cotangent map of a piece
+    // with a pinned, non-self-intersecting boundary near the fold is locally the thesis's fixed
+    // map, which folds far less (measured in docs/shape.md).
+    let mut current = roles.clone();
+    let mut total = folds_first_solve;
+    for round in 0..REPAIR_ROUNDS {
+        if total == 0 {
+            break;
+        }
+        let radius = opts.mesh.spacing_mm * REPAIR_RADIUS_SPACINGS * (round + 1) as f64;
+        let mut pin = std::collections::BTreeSet::new();
+        let mut changed = false;
         for p in 0..np {
-            for v in 0..mesh.pieces[p].boundary.len() {
-                if neumann[p][v] {
-                    pinned[p][v] = Role::Fixed(bnd[p][v]);
+            let pm = &mesh.pieces[p];
+            for t in quality::folded_triangles(pm, &uv[p]) {
+                let tri = pm.triangles[t];
+                let c = (pm.vertices[tri[0] as usize].to_vec2()
+                    + pm.vertices[tri[1] as usize].to_vec2()
+                    + pm.vertices[tri[2] as usize].to_vec2())
+                    / 3.0;
+                for v in 0..pm.boundary.len() {
+                    if (pm.vertices[v].to_vec2() - c).hypot() <= radius {
+                        if let Role::Unknown { index, .. } = current[p][v] {
+                            pin.insert(index);
+                        }
+                    }
                 }
             }
         }
-        let none: Vec<Vec<bool>> = neumann.iter().map(|n| vec![false; n.len()]).collect();
-        // Unknown indices of pinned vertices stay allocated but unused: give them an identity row.
-        let alt = solve_with_unused(&pinned, &none, n_unknowns, &solve)?;
+        for p in 0..np {
+            for v in 0..mesh.pieces[p].boundary.len() {
+                if let Role::Unknown { index, .. } = current[p][v] {
+                    if pin.contains(&index) {
+                        current[p][v] = Role::Fixed(bnd[p][v]);
+                        changed = true;
+                    }
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+        let alt = solve_with_unused(&current, &neumann, &solve)?;
         let alt_folds = count_folds(&alt);
-        let total: usize = alt_folds.iter().sum();
-        repairs.push(("pin unsewn boundaries".to_string(), total));
-        if total < folds_first_solve {
+        total = alt_folds.iter().sum();
+        repairs.push((format!("pin boundary within {radius:.0} mm of folds"), total));
+        if total < folds.iter().sum() {
             uv = alt;
             folds = alt_folds;
         }
@@ -615,7 +653,6 @@ pub fn shape_on_mesh(
 fn solve_with_unused<F>(
     roles: &[Vec<Role>],
     neumann: &[Vec<bool>],
-    _n: usize,
     solve: &F,
 ) -> Result<Vec<Vec<Point>>, ShapeError>
 where
