@@ -1,3 +1,32 @@
-//! seam-matched boundary sampling, quality triangulation, Laplacian, solvers.
+//! Seam-matched boundary sampling, quality triangulation, the cotangent Laplacian and harmonic
+//! solvers: the stage between the garment and every mapping method.
 //!
-//! (Being built: see the module docs as they land.)
+//! Data flows garment → [`sample_boundaries`] (both sides of a seam get the same samples at equal
+//! normalised arclength, thesis 4.2 and 5.4) → [`mesh_garment`] (spade's constrained Delaunay
+//! refinement of every piece, boundary vertices kept exactly) → methods, which use
+//! [`cotan_laplacian`] and [`HarmonicSolver`] / [`harmonic_map`] for their harmonic maps and
+//! [`triangulate_polygon`] for fine sub-meshes (thesis 4.2.2).
+//!
+//! Invariants of a [`PieceMesh`]: vertices `0..boundary.len()` are the boundary samples in
+//! counter-clockwise loop order, each segment's first sample has s = 0, every triangle is
+//! counter-clockwise and lies inside the sampled boundary polygon.
+
+mod error;
+mod garment_mesh;
+mod harmonic;
+mod laplacian;
+mod options;
+pub mod quality;
+mod sampling;
+mod triangulate;
+
+pub use error::MeshError;
+pub use garment_mesh::{
+    GarmentMesh, MAX_RESAMPLING_ROUNDS, MeshStats, PieceMesh, PieceStats, mesh_garment, piece_stats,
+};
+pub use harmonic::{HarmonicSolver, harmonic_map};
+pub use laplacian::cotan_laplacian;
+pub use options::MeshOptions;
+pub use quality::SharpCorner;
+pub use sampling::{BoundarySamples, BoundaryVertex, PieceSamples, sample_boundaries};
+pub use triangulate::triangulate_polygon;

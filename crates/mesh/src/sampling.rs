@@ -1,0 +1,227 @@
+//! Seam-matched boundary sampling (thesis 4.2 and 5.4, issue 2 item 6).
+//!
+//! Every segment is sampled at equal steps of normalised arclength; every segment endpoint is a
+//! sample. A segment of length L at target spacing h gets n = max(⌈L/h⌉, m + 1) edges (m =
+//! `min_samples_per_segment`); the two sides of a seam both get the larger of their two counts, so
+//! they carry the same number of samples. The sample values are shared bit for bit: side `a` uses
+//! s_k = k/n, side `b` of an ordinary seam (which meets `a` reversed) uses s_j = 1 − s_a[n−j] — the
+//! same f64 values mirrored — and a `same_direction` seam uses s_a itself. Positions come from the
+//! exact curve: lines by interpolation (normalised arclength *is* the line parameter), cubics by
+//! inverting kurbo's arclength to a relative accuracy of 1e-12, so a sample's true normalised
+//! arclength differs from its recorded `s` by far less than 1e-9.
+//!
+//! Output is deterministic: no hashing, no parallel reduction.
+
+use crate::error::MeshError;
+use crate::options::MeshOptions;
+use kurbo::Point;
+use unseam_garment::{Curve, Garment, SegmentRef};
+
+/// Relative arclength accuracy of cubic sample positions.
+const RELATIVE_ARCLEN_ACCURACY: f64 = 1e-12;
+
+/// One boundary vertex of a piece: where it sits on the piece's boundary.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundaryVertex {
+    /// Index of the vertex in the piece's vertex list.
+    pub vertex: u32,
+    /// Index of the segment (in the piece's boundary) the vertex starts or lies on.
+    pub segment: usize,
+    /// Normalised arclength on that segment, in [0, 1): 0 at the segment's start. A segment's end is
+    /// the next segment's start and appears there with s = 0.
+    pub s: f64,
+}
+
+/// The samples of one piece's boundary, in counter-clockwise loop order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PieceSamples {
+    /// Positions (mm), one per boundary vertex.
+    pub points: Vec<Point>,
+    /// Where each sample lies; `boundary[i].vertex == i`.
+    pub boundary: Vec<BoundaryVertex>,
+    /// Number of boundary edges on each segment (the segment's samples are `first..first + n`).
+    pub edges_per_segment: Vec<usize>,
+}
+
+/// Seam-matched samples of every piece of a garment (same order as `Garment::pieces`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundarySamples {
+    /// One entry per piece.
+    pub pieces: Vec<PieceSamples>,
+}
+
+impl PieceSamples {
+    /// Index of the first boundary vertex of each segment.
+    pub fn segment_starts(&self) -> Vec<usize> {
+        let mut starts = Vec::with_capacity(self.edges_per_segment.len());
+        let mut at = 0;
+        for &n in &self.edges_per_segment {
+            starts.push(at);
+            at += n;
+        }
+        starts
+    }
+}
+
+/// Sample every piece's boundary with seam-matched counts at the options' spacing.
+pub fn sample_boundaries(g: &Garment, opts: &MeshOptions) -> Result<BoundarySamples, MeshError> {
+    opts.validate()?;
+    let counts = edge_counts(g, opts)?;
+    Ok(sample_with_counts(g, &counts))
+}
+
+/// Edge count of every segment: its own need at spacing h, then the maximum over each seam.
+pub(crate) fn edge_counts(g: &Garment, opts: &MeshOptions) -> Result<Vec<Vec<usize>>, MeshError> {
+    let min_edges = opts.min_samples_per_segment.saturating_add(1);
+    let mut counts = Vec::with_capacity(g.pieces.len());
+    for piece in &g.pieces {
+        let mut piece_counts = Vec::with_capacity(piece.boundary.len());
+        for seg in &piece.boundary {
+            let len = seg.length();
+            if !(len.is_finite() && len > 0.0) {
+                return Err(MeshError::BadSegment {
+                    piece: piece.name.clone(),
+                    segment: seg.id.clone(),
+                    length_mm: len,
+                });
+            }
+            let own = (len / opts.spacing_mm).ceil();
+            // A count beyond u32 range could not be indexed by the mesh anyway.
+            let own = if own < u32::MAX as f64 { own as usize } else { u32::MAX as usize };
+            piece_counts.push(own.max(min_edges));
+        }
+        counts.push(piece_counts);
+    }
+    equalise_seams(g, &mut counts);
+    Ok(counts)
+}
+
+/// Give both sides of every seam the larger of their counts.
+pub(crate) fn equalise_seams(g: &Garment, counts: &mut [Vec<usize>]) {
+    for seam in &g.seams {
+        let n = count(counts, seam.a).max(count(counts, seam.b));
+        counts[seam.a.piece][seam.a.segment] = n;
+        counts[seam.b.piece][seam.b.segment] = n;
+    }
+}
+
+fn count(counts: &[Vec<usize>], r: SegmentRef) -> usize {
+    counts[r.piece][r.segment]
+}
+
+/// The normalised-arclength values of every segment's samples (excluding s = 1), chosen so that the
+/// two sides of each seam share their values exactly.
+fn sample_params(g: &Garment, counts: &[Vec<usize>]) -> Vec<Vec<Vec<f64>>> {
+    let forward = |n: usize| -> Vec<f64> { (0..n).map(|k| k as f64 / n as f64).collect() };
+    let mut params: Vec<Vec<Vec<f64>>> =
+        counts.iter().map(|pc| pc.iter().map(|&n| forward(n)).collect()).collect();
+    for seam in &g.seams {
+        if seam.same_direction {
+            continue;
+        }
+        // b meets a reversed: b's j-th sample is a's (n−j)-th, s_b = 1 − s_a, as the same f64.
+        let n = counts[seam.a.piece][seam.a.segment];
+        let a = &params[seam.a.piece][seam.a.segment];
+        let mut b = Vec::with_capacity(n);
+        b.push(0.0);
+        for j in 1..n {
+            b.push(1.0 - a[n - j]);
+        }
+        params[seam.b.piece][seam.b.segment] = b;
+    }
+    params
+}
+
+/// Sample every piece with the given edge counts (which must already be seam-equalised).
+pub(crate) fn sample_with_counts(g: &Garment, counts: &[Vec<usize>]) -> BoundarySamples {
+    let params = sample_params(g, counts);
+    let pieces = g
+        .pieces
+        .iter()
+        .zip(&params)
+        .zip(counts)
+        .map(|((piece, piece_params), piece_counts)| {
+            let total: usize = piece_counts.iter().sum();
+            let mut points = Vec::with_capacity(total);
+            let mut boundary = Vec::with_capacity(total);
+            for (si, (seg, ss)) in piece.boundary.iter().zip(piece_params).enumerate() {
+                let len = seg.length();
+                for &s in ss {
+                    boundary.push(BoundaryVertex { vertex: points.len() as u32, segment: si, s });
+                    points.push(point_at(&seg.curve, len, s));
+                }
+            }
+            PieceSamples { points, boundary, edges_per_segment: piece_counts.clone() }
+        })
+        .collect();
+    BoundarySamples { pieces }
+}
+
+/// The point of a curve of length `len` at normalised arclength s ∈ [0, 1).
+fn point_at(curve: &Curve, len: f64, s: f64) -> Point {
+    if s == 0.0 {
+        return curve.start();
+    }
+    match curve {
+        // Normalised arclength is the line parameter.
+        Curve::Line(l) => l.p0.lerp(l.p1, s),
+        Curve::Cubic(_) => {
+            let t = curve.param_at_arclen(s * len, RELATIVE_ARCLEN_ACCURACY * len);
+            curve.eval(t)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kurbo::{CubicBez, Line};
+    use unseam_garment::{Piece, Seam, Segment};
+
+    fn square(name: &str, size: f64) -> Piece {
+        let p = [(0.0, 0.0), (size, 0.0), (size, size), (0.0, size)];
+        let ids = ["bottom", "right", "top", "left"];
+        Piece {
+            name: name.into(),
+            boundary: (0..4)
+                .map(|i| Segment {
+                    id: ids[i].into(),
+                    curve: Curve::Line(Line::new(p[i], p[(i + 1) % 4])),
+                })
+                .collect(),
+            placement: None,
+        }
+    }
+
+    #[test]
+    fn seam_sides_share_counts_and_mirrored_values() {
+        let mut a = square("a", 100.0);
+        a.boundary[1].curve =
+            Curve::Cubic(CubicBez::new((100.0, 0.0), (130.0, 30.0), (70.0, 70.0), (100.0, 100.0)));
+        let b = square("b", 37.0);
+        let g = Garment {
+            name: "t".into(),
+            pieces: vec![a, b],
+            seams: vec![Seam {
+                a: SegmentRef { piece: 0, segment: 1 },
+                b: SegmentRef { piece: 1, segment: 3 },
+                same_direction: false,
+            }],
+        };
+        let samples = match sample_boundaries(&g, &MeshOptions::with_spacing(5.0)) {
+            Ok(s) => s,
+            Err(e) => panic!("{e}"),
+        };
+        let (pa, pb) = (&samples.pieces[0], &samples.pieces[1]);
+        let n = pa.edges_per_segment[1];
+        assert_eq!(n, pb.edges_per_segment[3]);
+        // The longer, curved side sets the count.
+        assert_eq!(n, (g.pieces[0].boundary[1].length() / 5.0).ceil() as usize);
+        assert!(n > 8);
+        let sa: Vec<f64> = pa.boundary.iter().filter(|v| v.segment == 1).map(|v| v.s).collect();
+        let sb: Vec<f64> = pb.boundary.iter().filter(|v| v.segment == 3).map(|v| v.s).collect();
+        for j in 1..n {
+            assert_eq!(sb[j], 1.0 - sa[n - j]);
+        }
+    }
+}

@@ -1,0 +1,229 @@
+//! The meshing stage's properties over every real garment (tests/data/garmentcode) and every
+//! hand-written example (examples/*.unseam.json): seam sides correspond exactly, boundary vertices
+//! lie on the input curves, the mesh covers the piece, angles meet the limit away from sharp input
+//! corners, and the output is deterministic.
+
+use kurbo::{ParamCurveNearest, Point};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use unseam_garment::{Curve, Garment};
+use unseam_mesh::{GarmentMesh, MeshOptions, PieceMesh, mesh_garment};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// Every garment file of the corpus.
+fn corpus() -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    for (dir, suffix) in [("tests/data/garmentcode", ".json"), ("examples", ".unseam.json")] {
+        let Ok(entries) = std::fs::read_dir(root().join(dir)) else { continue };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.to_string_lossy().ends_with(suffix) {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    assert!(files.len() >= 5, "the GarmentCode corpus is missing: {files:?}");
+    files
+}
+
+fn load(path: &Path) -> Garment {
+    match unseam_garment::load_garment(path) {
+        Ok(l) => l.garment,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+fn mesh(g: &Garment, h: f64) -> GarmentMesh {
+    match mesh_garment(g, &MeshOptions::with_spacing(h)) {
+        Ok(m) => m,
+        Err(e) => panic!("{}: {e}", g.name),
+    }
+}
+
+/// (distance to the curve, true normalised arclength) of a point near a curve.
+fn locate(curve: &Curve, p: Point) -> (f64, f64) {
+    match curve {
+        Curve::Line(l) => {
+            let n = l.nearest(p, 1e-12);
+            (n.distance_sq.sqrt(), n.t)
+        }
+        Curve::Cubic(c) => {
+            let n = c.nearest(p, 1e-13);
+            let len = curve.arclen(1e-13);
+            (n.distance_sq.sqrt(), curve.arclen_to(n.t, 1e-13) / len)
+        }
+    }
+}
+
+/// Boundary vertices of one segment, in order, as (s, point).
+fn side(m: &PieceMesh, segment: usize) -> Vec<(f64, Point)> {
+    m.boundary
+        .iter()
+        .filter(|b| b.segment == segment)
+        .map(|b| (b.s, m.vertices[b.vertex as usize]))
+        .collect()
+}
+
+#[test]
+fn seam_sides_have_equal_counts_at_equal_normalised_arclength() {
+    for path in corpus() {
+        let g = load(&path);
+        let m = mesh(&g, 5.0);
+        for seam in &g.seams {
+            let a = side(&m.pieces[seam.a.piece], seam.a.segment);
+            let b = side(&m.pieces[seam.b.piece], seam.b.segment);
+            let name = format!(
+                "{}: {} / {}",
+                path.display(),
+                g.segment_name(seam.a),
+                g.segment_name(seam.b)
+            );
+            assert_eq!(a.len(), b.len(), "{name}");
+            let n = a.len();
+            for (j, &(sb, pb)) in b.iter().enumerate() {
+                // b's j-th sample meets a at 1 − s_b (or s_b for a same-direction seam).
+                let expect = seam.partner_param(sb);
+                let k = if seam.same_direction { j } else { (n - j) % n };
+                let sa = if !seam.same_direction && j == 0 { 1.0 } else { a[k].0 };
+                assert!((expect - sa).abs() < 1e-9, "{name}: sample {j}: {expect} vs {sa}");
+                // And the positions really are at those normalised arclengths.
+                let (_, true_b) = locate(&g.segment(seam.b).curve, pb);
+                assert!(
+                    (true_b - sb).abs() < 1e-9,
+                    "{name}: b sample {j} is at s = {true_b}, recorded {sb}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn boundary_vertices_lie_on_the_input_curves_at_their_recorded_arclength() {
+    for path in corpus() {
+        let g = load(&path);
+        let m = mesh(&g, 5.0);
+        for (piece, pm) in g.pieces.iter().zip(&m.pieces) {
+            let mut first_of_segment = HashMap::new();
+            for (i, b) in pm.boundary.iter().enumerate() {
+                assert_eq!(b.vertex as usize, i);
+                first_of_segment.entry(b.segment).or_insert(b.s);
+                let p = pm.vertices[i];
+                let (d, s) = locate(&piece.boundary[b.segment].curve, p);
+                assert!(
+                    d < 1e-6,
+                    "{}: {}.{} vertex {i} is {d} mm off the curve",
+                    path.display(),
+                    piece.name,
+                    piece.boundary[b.segment].id
+                );
+                assert!(
+                    (s - b.s).abs() < 1e-9,
+                    "{}: {}: vertex {i} s {} vs {s}",
+                    path.display(),
+                    piece.name,
+                    b.s
+                );
+            }
+            // Every segment starts with a vertex at s = 0 exactly on its start point.
+            assert_eq!(first_of_segment.len(), piece.boundary.len());
+            assert!(first_of_segment.values().all(|&s| s == 0.0));
+        }
+    }
+}
+
+/// Twice the signed area of a triangle.
+fn cross(p: [Point; 3]) -> f64 {
+    (p[1] - p[0]).cross(p[2] - p[0])
+}
+
+#[test]
+fn meshes_cover_their_pieces_with_good_triangles() {
+    for path in corpus() {
+        let g = load(&path);
+        let m = mesh(&g, 5.0);
+        for ((piece, pm), st) in g.pieces.iter().zip(&m.pieces).zip(&m.stats.per_piece) {
+            let name = format!("{}: {}", path.display(), piece.name);
+            let n = pm.boundary.len();
+            let outline = &pm.vertices[..n];
+            // Counter-clockwise triangles, each inside the sampled outline.
+            let mut area = 0.0;
+            for t in &pm.triangles {
+                let p = t.map(|i| pm.vertices[i as usize]);
+                let a2 = cross(p);
+                assert!(a2 > 0.0, "{name}: triangle {t:?} is not counter-clockwise");
+                area += 0.5 * a2;
+                let c =
+                    Point::new((p[0].x + p[1].x + p[2].x) / 3.0, (p[0].y + p[1].y + p[2].y) / 3.0);
+                assert!(
+                    unseam_geom::point_in_polygon(outline, c),
+                    "{name}: triangle {t:?} is outside the piece"
+                );
+            }
+            // Triangles tile the outline exactly ...
+            let outline_area = unseam_geom::polygon_signed_area(outline);
+            assert!(
+                (area - outline_area).abs() < 1e-9 * outline_area,
+                "{name}: {area} vs {outline_area}"
+            );
+            // ... and the outline's area is the exact piece's within 0.5 % at h = 5 mm.
+            let exact = piece.area();
+            assert!(
+                (area - exact).abs() < 0.005 * exact,
+                "{name}: mesh area {area} vs exact {exact}"
+            );
+            // Angles: at least 25° away from sharp input corners.
+            assert!(
+                st.min_angle_away_from_sharp_corners_deg >= 25.0,
+                "{name}: min angle {} away from sharp corners {:?}",
+                st.min_angle_away_from_sharp_corners_deg,
+                st.sharp_corners
+            );
+            // Every used vertex is referenced, boundary edges each belong to one triangle.
+            let mut used = vec![false; pm.vertices.len()];
+            let mut edges = HashMap::new();
+            for t in &pm.triangles {
+                for k in 0..3 {
+                    used[t[k] as usize] = true;
+                    *edges.entry((t[k], t[(k + 1) % 3])).or_insert(0) += 1;
+                }
+            }
+            assert!(used.iter().all(|&u| u), "{name}: unused vertex");
+            for i in 0..n as u32 {
+                let e = (i, (i + 1) % n as u32);
+                assert_eq!(edges.get(&e), Some(&1), "{name}: boundary edge {e:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn meshing_is_deterministic() {
+    let g = load(&root().join("tests/data/garmentcode/tshirt.json"));
+    let a = mesh(&g, 5.0);
+    let b = mesh(&g, 5.0);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn triangles_are_about_as_long_as_the_spacing() {
+    let g = load(&root().join("tests/data/garmentcode/pants.json"));
+    for h in [5.0, 10.0] {
+        let m = mesh(&g, h);
+        let (mut sum, mut count) = (0.0, 0usize);
+        for pm in &m.pieces {
+            for t in &pm.triangles {
+                for k in 0..3 {
+                    sum +=
+                        (pm.vertices[t[k] as usize] - pm.vertices[t[(k + 1) % 3] as usize]).hypot();
+                    count += 1;
+                }
+            }
+        }
+        let mean = sum / count as f64;
+        assert!(mean > 0.7 * h && mean < 1.3 * h, "mean edge {mean} mm at h = {h} mm");
+    }
+}
