@@ -1,1 +1,0 @@
-//! Method `sixfold` (being built).

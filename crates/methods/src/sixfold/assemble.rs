@@ -1,0 +1,312 @@
+//! One piece through the method, after meshing: improve the coarse mesh, assign lattice
+//! triangles, replace curved-boundary triangles by fine harmonic patches and split their
+//! neighbours along shared sampled sides (so the output has no T-junctions), and measure.
+//!
+//! Output vertex order: the coarse vertices (boundary loop first, as meshed), then samples on
+//! shared straight sides, then each patch's curve samples and interior vertices, in triangle
+//! order — deterministic for a given mesh.
+
+use super::boundary_edges::{BoundaryEdge, curve_samples, tangent_at};
+use super::curved_boundary::{PatchError, SideSamples, harmonic_patch};
+use super::seam_grading::{Alignment, seam_alignment, stagger_second_row};
+use super::smoothing::smooth;
+use super::triangle_tiles::{
+    LATTICE_TRIANGLE, barycentric, interpolate, lattice_corners, triangle_jacobian,
+};
+use super::{SixfoldError, SixfoldOptions};
+use spade::{DelaunayTriangulation, Point2, Triangulation};
+use std::collections::HashMap;
+use unseam_garment::{Garment, SegmentRef};
+use unseam_geom::{Orientation, Point, Vec2, orient2d};
+use unseam_mesh::PieceMesh;
+use unseam_param::PieceParam;
+
+/// Most samples on a straight side of a patch; the refinement grades from the fine curve samples.
+const MAX_STRAIGHT_SAMPLES: usize = 6;
+
+/// What one piece produced.
+pub struct PieceOutcome {
+    /// The piece's parameterization.
+    pub param: PieceParam,
+    /// Coarse triangles (tiles).
+    pub coarse_triangles: usize,
+    /// Coarse triangles replaced by fine patches.
+    pub refined: usize,
+    /// Area of the coarse mesh (mm²), for weighting.
+    pub area_mm2: f64,
+    /// Mean coarse edge length (mm).
+    pub mean_edge_mm: f64,
+    /// (σ1/σ2, area) per coarse triangle as meshed, after smoothing, after grading.
+    pub distortion_meshed: Vec<(f64, f64)>,
+    /// See `distortion_meshed`.
+    pub distortion_smoothed: Vec<(f64, f64)>,
+    /// See `distortion_meshed`.
+    pub distortion_final: Vec<(f64, f64)>,
+    /// Seam alignment before grading.
+    pub alignment_before: Alignment,
+    /// Seam alignment after grading.
+    pub alignment_after: Alignment,
+}
+
+/// (σ1/σ2 of the map onto an equilateral triangle, area) per triangle.
+fn distortions(vertices: &[Point], triangles: &[[u32; 3]]) -> Vec<(f64, f64)> {
+    triangles
+        .iter()
+        .map(|t| {
+            let xy = t.map(|i| vertices[i as usize]);
+            let area = 0.5 * (xy[1] - xy[0]).cross(xy[2] - xy[0]);
+            let k = triangle_jacobian(xy, LATTICE_TRIANGLE).map(|j| j.singular_values()).map_or(
+                f64::INFINITY,
+                |s| {
+                    if s.sigma2 > 0.0 { s.sigma1 / s.sigma2 } else { f64::INFINITY }
+                },
+            );
+            (k, area)
+        })
+        .collect()
+}
+
+/// Weighted q-quantile of (value, weight) pairs (sorts in place); 0 when empty.
+pub fn weighted_percentile(values: &mut [(f64, f64)], q: f64) -> f64 {
+    values.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let total: f64 = values.iter().map(|v| v.1).sum();
+    let mut acc = 0.0;
+    for &(v, w) in values.iter() {
+        acc += w;
+        if acc >= q * total {
+            return v;
+        }
+    }
+    values.last().map_or(0.0, |v| v.0)
+}
+
+fn key(a: u32, b: u32) -> (u32, u32) {
+    (a.min(b), a.max(b))
+}
+
+/// Run everything after meshing on piece `pi`.
+pub fn piece(
+    garment: &Garment,
+    pi: usize,
+    pm: &PieceMesh,
+    edges: &[BoundaryEdge],
+    opts: &SixfoldOptions,
+) -> Result<PieceOutcome, SixfoldError> {
+    let piece = &garment.pieces[pi];
+    let mut vertices = pm.vertices.clone();
+    let mut triangles = pm.triangles.clone();
+    let n = vertices.len();
+    let mut fixed = vec![false; n];
+    for bv in &pm.boundary {
+        fixed[bv.vertex as usize] = true;
+    }
+    let distortion_meshed = distortions(&vertices, &triangles);
+    smooth(&mut vertices, &mut triangles, &fixed, opts.smoothing_iterations);
+    let distortion_smoothed = distortions(&vertices, &triangles);
+
+    // Seam tangents and loop positions of the boundary vertices.
+    let mut tangent: Vec<Option<Vec2>> = vec![None; n];
+    let mut loop_index = vec![None; n];
+    for (k, bv) in pm.boundary.iter().enumerate() {
+        let r = SegmentRef { piece: pi, segment: bv.segment };
+        loop_index[bv.vertex as usize] = Some(k);
+        if garment.seam_of(r).is_some() {
+            tangent[bv.vertex as usize] = Some(tangent_at(garment, r, bv.s));
+        }
+    }
+    let alignment_before = seam_alignment(&vertices, &triangles, &tangent);
+    stagger_second_row(&mut vertices, &triangles, &fixed, &tangent, &loop_index, opts.seam_stagger);
+    let alignment_after = seam_alignment(&vertices, &triangles, &tangent);
+    let distortion_final = distortions(&vertices, &triangles);
+
+    let coarse_uv: Vec<[Point; 3]> =
+        triangles.iter().map(|t| lattice_corners(t.map(|i| vertices[i as usize]))).collect();
+    let curved: HashMap<(u32, u32), usize> = edges
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| e.fine > 1)
+        .map(|(k, e)| ((e.a, e.b), k))
+        .collect();
+    let curved_side = |t: &[u32; 3], k: usize| curved.get(&(t[k], t[(k + 1) % 3])).copied();
+
+    // Fine spacing wanted next to each refined triangle's sides: its curve sample spacing.
+    let mut spacing: HashMap<(u32, u32), f64> = HashMap::new();
+    let mut refined = vec![false; triangles.len()];
+    for (ti, t) in triangles.iter().enumerate() {
+        let h = (0..3)
+            .filter_map(|k| curved_side(t, k))
+            .map(|e| {
+                let e = &edges[e];
+                (vertices[e.b as usize] - vertices[e.a as usize]).hypot() / e.fine as f64
+            })
+            .fold(f64::INFINITY, f64::min);
+        if h.is_finite() {
+            refined[ti] = true;
+            for k in 0..3 {
+                if curved_side(t, k).is_none() {
+                    let e = spacing.entry(key(t[k], t[(k + 1) % 3])).or_insert(h);
+                    *e = e.min(h);
+                }
+            }
+        }
+    }
+
+    let mut out_vertices = vertices.clone();
+    // Samples of each sampled straight side, from its lower to its higher vertex index.
+    let mut side_ids: HashMap<(u32, u32), Vec<u32>> = HashMap::new();
+    for t in &triangles {
+        for k in 0..3 {
+            let kk = key(t[k], t[(k + 1) % 3]);
+            let Some(&h) = spacing.get(&kk) else { continue };
+            if side_ids.contains_key(&kk) {
+                continue;
+            }
+            let (p, q) = (vertices[kk.0 as usize], vertices[kk.1 as usize]);
+            let count =
+                ((p - q).hypot() / h).ceil().clamp(1.0, MAX_STRAIGHT_SAMPLES as f64) as usize;
+            let ids = (1..count)
+                .map(|j| {
+                    out_vertices.push(p.lerp(q, j as f64 / count as f64));
+                    (out_vertices.len() - 1) as u32
+                })
+                .collect();
+            side_ids.insert(kk, ids);
+        }
+    }
+    // The sampled ids of side (a → b), in order from a.
+    let side_from = |a: u32, b: u32| -> Vec<u32> {
+        let Some(ids) = side_ids.get(&key(a, b)) else { return Vec::new() };
+        if a < b { ids.clone() } else { ids.iter().rev().copied().collect() }
+    };
+
+    let mut out_triangles = Vec::with_capacity(triangles.len());
+    let mut out_uv = Vec::with_capacity(triangles.len());
+    let mut refined_count = 0;
+    for (ti, t) in triangles.iter().enumerate() {
+        let corners = t.map(|i| vertices[i as usize]);
+        let uv = coarse_uv[ti];
+        if refined[ti] {
+            refined_count += 1;
+            let mut sides: [SideSamples; 3] = Default::default();
+            let mut loop_ids: Vec<Option<u32>> = Vec::new();
+            for k in 0..3 {
+                loop_ids.push(Some(t[k]));
+                if let Some(e) = curved_side(t, k) {
+                    sides[k] = curve_samples(garment, pi, &edges[e]);
+                    loop_ids.extend(sides[k].points.iter().map(|_| None));
+                } else {
+                    let ids = side_from(t[k], t[(k + 1) % 3]);
+                    let m = ids.len() + 1;
+                    sides[k] = SideSamples {
+                        points: ids.iter().map(|&i| out_vertices[i as usize]).collect(),
+                        t: (1..m).map(|j| j as f64 / m as f64).collect(),
+                    };
+                    loop_ids.extend(ids.into_iter().map(Some));
+                }
+            }
+            let patch = harmonic_patch(corners, uv, &sides).map_err(|err| {
+                let e = (0..3).find_map(|k| curved_side(t, k)).map_or(0, |e| edges[e].segment);
+                let segment = piece.boundary[e].id.clone();
+                match err {
+                    PatchError::NotSimple => SixfoldError::CurveLeavesTriangle {
+                        piece: piece.name.clone(),
+                        segment,
+                        samples: pm.boundary.iter().filter(|bv| bv.segment == e).count(),
+                    },
+                    PatchError::Solve(reason) => {
+                        SixfoldError::Patch { piece: piece.name.clone(), segment, reason }
+                    }
+                    PatchError::Flipped => SixfoldError::Patch {
+                        piece: piece.name.clone(),
+                        segment,
+                        reason: "a fine triangle is inverted in pattern space".into(),
+                    },
+                }
+            })?;
+            let global: Vec<u32> = (0..patch.vertices.len())
+                .map(|i| match loop_ids.get(i).copied().flatten() {
+                    Some(id) => id,
+                    None => {
+                        out_vertices.push(patch.vertices[i]);
+                        (out_vertices.len() - 1) as u32
+                    }
+                })
+                .collect();
+            for ft in &patch.triangles {
+                out_triangles.push(ft.map(|i| global[i as usize]));
+                out_uv.push(ft.map(|i| patch.uv[i as usize]));
+            }
+        } else if (0..3).any(|k| spacing.contains_key(&key(t[k], t[(k + 1) % 3]))) {
+            // A neighbour of patches: split it along the sampled sides, same affine map.
+            let mut ids = Vec::new();
+            for k in 0..3 {
+                ids.push(t[k]);
+                ids.extend(side_from(t[k], t[(k + 1) % 3]));
+            }
+            for sub in split_convex(&out_vertices, &ids) {
+                let xy = sub.map(|i| out_vertices[i as usize]);
+                out_triangles.push(sub);
+                out_uv.push(
+                    xy.map(|p| barycentric(corners, p).map_or(uv[0], |b| interpolate(uv, b))),
+                );
+            }
+        } else {
+            out_triangles.push(*t);
+            out_uv.push(uv);
+        }
+    }
+
+    let area_mm2 = distortion_final.iter().map(|d| d.1).sum();
+    let (mut len_sum, mut len_n) = (0.0, 0usize);
+    for t in &triangles {
+        for k in 0..3 {
+            len_sum += (vertices[t[k] as usize] - vertices[t[(k + 1) % 3] as usize]).hypot();
+            len_n += 1;
+        }
+    }
+    Ok(PieceOutcome {
+        param: PieceParam {
+            name: piece.name.clone(),
+            vertices: out_vertices,
+            triangles: out_triangles,
+            uv: out_uv,
+        },
+        coarse_triangles: triangles.len(),
+        refined: refined_count,
+        area_mm2,
+        mean_edge_mm: len_sum / len_n.max(1) as f64,
+        distortion_meshed,
+        distortion_smoothed,
+        distortion_final,
+        alignment_before,
+        alignment_after,
+    })
+}
+
+/// Triangulate a convex loop whose points all lie on a triangle's sides (Delaunay, no
+/// zero-area triangles); counter-clockwise output in the loop's indices.
+fn split_convex(vertices: &[Point], ids: &[u32]) -> Vec<[u32; 3]> {
+    let mut dt = DelaunayTriangulation::<Point2<f64>>::new();
+    let mut local = Vec::with_capacity(ids.len());
+    for &i in ids {
+        let p = vertices[i as usize];
+        match dt.insert(Point2::new(p.x, p.y)) {
+            Ok(h) => local.push(h.index()),
+            Err(_) => return Vec::new(),
+        }
+    }
+    let mut back = vec![0u32; dt.num_vertices()];
+    for (k, &h) in local.iter().enumerate() {
+        back[h] = ids[k];
+    }
+    let mut out: Vec<[u32; 3]> = dt
+        .inner_faces()
+        .map(|f| f.vertices().map(|v| back[v.fix().index()]))
+        .filter(|t| {
+            let [a, b, c] = t.map(|i| vertices[i as usize]);
+            orient2d(a, b, c) == Orientation::Left
+        })
+        .collect();
+    out.sort_unstable();
+    out
+}

@@ -1,0 +1,338 @@
+//! Method `sixfold` (thesis ch. 4): prints with sixfold rotations (p6, p6m) through a
+//! seam-matched triangulation.
+//!
+//! Every p6/p6m print has an equilateral tile whose corners are 6-fold centres; mapped affinely
+//! into every triangle of a triangulation whose seam sides share their vertices, it is continuous
+//! across every edge, seams included (4.2.1). The pipeline:
+//!
+//! 1. mesh the garment with seam-matched boundary samples ([`unseam_mesh::mesh_garment`]) at a
+//!    spacing of about one tile, so that one triangle is one tile and the print keeps its size;
+//! 2. pull the interior towards equilateral ([`smoothing`]: Delaunay flips and Laplacian
+//!    smoothing, boundary fixed, never inverting) — a triangle's conformal distortion is exactly
+//!    its deviation from equilateral;
+//! 3. stagger the row of vertices next to each seam ([`seam_grading`]) so that seams do not show
+//!    as long runs of aligned triangle edges (the thesis's ch. 7 limitation), measured before and
+//!    after;
+//! 4. map each triangle onto the lattice triangle (0,0), (1,0), (½,√3/2), counter-clockwise to
+//!    counter-clockwise ([`triangle_tiles`]);
+//! 5. replace every triangle with a side on a curved boundary by a fine harmonic patch that
+//!    reaches the true curve ([`curved_boundary`], 4.2.2). Both sides of a seam get the same number
+//!    of fine samples at equal normalised arclength and the same (arclength-linear) pattern
+//!    values, so continuity holds on curved seams too.
+//!
+//! The result is the common [`Parameterization`], per-corner pattern points (a vertex shared by
+//! two triangles may get two group-equivalent lattice points). Groups without the triangle tile
+//! are refused with the methods that do apply.
+
+pub mod curved_boundary;
+pub mod seam_grading;
+pub mod smoothing;
+pub mod triangle_tiles;
+
+mod assemble;
+mod boundary_edges;
+
+use rayon::prelude::*;
+use serde::Serialize;
+use std::time::Instant;
+use unseam_garment::Garment;
+use unseam_mesh::{MeshError, MeshOptions, PieceMesh, mesh_garment};
+use unseam_param::{Parameterization, PieceParam};
+use unseam_wallpaper::{Group, GroupName};
+
+/// Options of the sixfold method. Defaults are documented per field.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SixfoldOptions {
+    /// Mesh spacing as a multiple of `tile_mm`: interior edges come out about this many tiles
+    /// long. Default 1.0 (one triangle is one tile, the print at its nominal size).
+    pub spacing_factor: f64,
+    /// The thesis's alternative scale control: at least this many samples strictly inside every
+    /// boundary segment (it used 4, 8, 16 for the shirt). Default `None` (the spacing decides).
+    pub min_samples_per_segment: Option<usize>,
+    /// Minimum angle of the quality mesh (degrees). Default 28.
+    pub min_angle_deg: f64,
+    /// Rounds of Delaunay flips + Laplacian smoothing of the interior. Default 12; 0 keeps the
+    /// quality mesh as it is.
+    pub smoothing_iterations: usize,
+    /// Largest distance (mm) between a curved boundary and the polyline the fine patches follow.
+    /// Default 0.01 mm.
+    pub curve_tolerance_mm: f64,
+    /// Stagger of the vertex row next to each seam, as a fraction of the local edge length.
+    /// Default 0.15; 0 disables it.
+    pub seam_stagger: f64,
+}
+
+impl Default for SixfoldOptions {
+    fn default() -> Self {
+        SixfoldOptions {
+            spacing_factor: 1.0,
+            min_samples_per_segment: None,
+            min_angle_deg: 28.0,
+            smoothing_iterations: 12,
+            curve_tolerance_mm: 0.01,
+            seam_stagger: 0.15,
+        }
+    }
+}
+
+/// Wall-clock times of the stages (milliseconds).
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct SixfoldTimings {
+    /// Meshing (all rounds).
+    pub mesh_ms: f64,
+    /// Smoothing, seam grading, tiles and curved patches (pieces in parallel).
+    pub tiles_ms: f64,
+    /// The whole method.
+    pub total_ms: f64,
+}
+
+/// What the method did, with the quality measures it optimised.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct SixfoldStats {
+    /// Coarse triangles, i.e. tiles.
+    pub triangles: usize,
+    /// Triangles in the parameterization (fine patches and split neighbours included).
+    pub output_triangles: usize,
+    /// Coarse triangles replaced by a fine harmonic patch reaching a curved boundary.
+    pub curved_triangles_refined: usize,
+    /// Meshing rounds with denser boundary sampling because a curve left its triangle.
+    pub boundary_rounds: usize,
+    /// Mean interior edge length of the coarse mesh (mm); the tile is `tile_mm`.
+    pub mean_edge_mm: f64,
+    /// Area-weighted 95th percentile of σ1/σ2 over the coarse triangles, as meshed.
+    pub conformal_p95_meshed: f64,
+    /// The same after smoothing.
+    pub conformal_p95_smoothed: f64,
+    /// The same after seam grading (the triangles actually used).
+    pub conformal_p95_final: f64,
+    /// Fraction of interior edges next to seams parallel to them, before seam grading.
+    pub seam_alignment_before: f64,
+    /// The same after seam grading.
+    pub seam_alignment_after: f64,
+    /// Stage timings.
+    pub timings: SixfoldTimings,
+}
+
+/// The parameterization and what happened.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SixfoldResult {
+    /// The common parameterization (method `sixfold`).
+    pub parameterization: Parameterization,
+    /// Statistics.
+    pub stats: SixfoldStats,
+}
+
+/// Why the method could not run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SixfoldError {
+    /// The print's group has no equilateral tile with 6-fold corners.
+    #[error(
+        "method sixfold needs a print with sixfold rotations (p6 or p6m), not {group}: {reason}; \
+         use {alternatives}"
+    )]
+    Group {
+        /// The refused group.
+        group: GroupName,
+        /// Why the triangle tile does not exist.
+        reason: &'static str,
+        /// Methods that apply to the group.
+        alternatives: &'static str,
+    },
+    /// The tile size is not a positive number.
+    #[error("tile size must be a positive number of mm, got {0}")]
+    TileSize(f64),
+    /// An option is out of range.
+    #[error("invalid sixfold option: {0}")]
+    Options(String),
+    /// Meshing failed.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+    /// A curved boundary leaves its triangle even with denser boundary sampling.
+    #[error(
+        "piece '{piece}', segment '{segment}': the curve leaves its triangle even with \
+         {samples} samples per segment; use a smaller tile or --min-samples"
+    )]
+    CurveLeavesTriangle {
+        /// Piece name.
+        piece: String,
+        /// Segment id.
+        segment: String,
+        /// Samples per segment at the last attempt.
+        samples: usize,
+    },
+    /// A fine patch could not be built.
+    #[error("piece '{piece}', segment '{segment}': curved-boundary patch failed: {reason}")]
+    Patch {
+        /// Piece name.
+        piece: String,
+        /// Segment id.
+        segment: String,
+        /// What went wrong.
+        reason: String,
+    },
+}
+
+/// Extra meshing rounds with denser boundary sampling before a curve leaving its triangle is an
+/// error.
+pub const MAX_BOUNDARY_ROUNDS: usize = 4;
+
+/// Refuse groups other than p6 and p6m, with the reason and the methods that apply.
+pub fn check_group(group: &Group) -> Result<(), SixfoldError> {
+    use GroupName::*;
+    let refuse =
+        |reason, alternatives| Err(SixfoldError::Group { group: group.name, reason, alternatives });
+    match group.name {
+        P6 | P6m => Ok(()),
+        P3 | P3m1 | P31m => refuse(
+            "its rotation centres are only 3-fold, so a lattice edge cannot be turned onto its \
+             reverse and neighbouring triangles disagree along shared edges",
+            "naive",
+        ),
+        P4 | P4m | P4g => refuse(
+            "its lattice is square, with no equilateral tile",
+            "shape or crossfield (or naive)",
+        ),
+        _ => refuse("it has no rotations of order 6", "naive"),
+    }
+}
+
+/// Run the method on a garment: mesh, improve, map every triangle onto the lattice triangle,
+/// warp curved-boundary triangles harmonically.
+pub fn sixfold(
+    garment: &Garment,
+    group: &Group,
+    tile_mm: f64,
+    opts: &SixfoldOptions,
+) -> Result<SixfoldResult, SixfoldError> {
+    let start = Instant::now();
+    check_group(group)?;
+    check_inputs(tile_mm, opts)?;
+    let mut mesh_opts = MeshOptions {
+        spacing_mm: tile_mm * opts.spacing_factor,
+        min_angle_deg: opts.min_angle_deg,
+        min_samples_per_segment: opts.min_samples_per_segment.unwrap_or(1),
+        max_area_mm2: None,
+    };
+    let mut mesh_ms = 0.0;
+    let mut round = 0;
+    loop {
+        let t = Instant::now();
+        let mesh = mesh_garment(garment, &mesh_opts)?;
+        mesh_ms += t.elapsed().as_secs_f64() * 1e3;
+        match sixfold_on_mesh(garment, &mesh.pieces, group, tile_mm, opts) {
+            Ok(mut result) => {
+                result.stats.boundary_rounds = round;
+                result.stats.timings.mesh_ms = mesh_ms;
+                result.stats.timings.total_ms = start.elapsed().as_secs_f64() * 1e3;
+                return Ok(result);
+            }
+            Err(SixfoldError::CurveLeavesTriangle { piece, segment, samples })
+                if round < MAX_BOUNDARY_ROUNDS =>
+            {
+                // Denser sampling shortens the curved sides until each stays in its triangle.
+                let _ = (piece, segment);
+                mesh_opts.min_samples_per_segment =
+                    (2 * samples.max(mesh_opts.min_samples_per_segment)).max(2);
+                round += 1;
+            }
+            Err(SixfoldError::CurveLeavesTriangle { piece, segment, .. }) => {
+                return Err(SixfoldError::CurveLeavesTriangle {
+                    piece,
+                    segment,
+                    samples: mesh_opts.min_samples_per_segment,
+                });
+            }
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+fn check_inputs(tile_mm: f64, opts: &SixfoldOptions) -> Result<(), SixfoldError> {
+    if !(tile_mm.is_finite() && tile_mm > 0.0) {
+        return Err(SixfoldError::TileSize(tile_mm));
+    }
+    let positive = |x: f64| x.is_finite() && x > 0.0;
+    if !positive(opts.spacing_factor) {
+        return Err(SixfoldError::Options(format!(
+            "spacing factor must be positive, got {}",
+            opts.spacing_factor
+        )));
+    }
+    if !positive(opts.curve_tolerance_mm) {
+        return Err(SixfoldError::Options(format!(
+            "curve tolerance must be a positive number of mm, got {}",
+            opts.curve_tolerance_mm
+        )));
+    }
+    if !(opts.seam_stagger.is_finite() && (0.0..0.5).contains(&opts.seam_stagger)) {
+        return Err(SixfoldError::Options(format!(
+            "seam stagger must be in [0, 0.5), got {}",
+            opts.seam_stagger
+        )));
+    }
+    Ok(())
+}
+
+/// The method on an existing seam-matched mesh (one [`PieceMesh`] per garment piece, in order):
+/// everything after meshing. A curve leaving its triangle is
+/// [`SixfoldError::CurveLeavesTriangle`] (with the boundary samples of that segment), which
+/// [`sixfold`] answers by meshing again with denser sampling.
+pub fn sixfold_on_mesh(
+    garment: &Garment,
+    mesh: &[PieceMesh],
+    group: &Group,
+    tile_mm: f64,
+    opts: &SixfoldOptions,
+) -> Result<SixfoldResult, SixfoldError> {
+    let start = Instant::now();
+    check_group(group)?;
+    check_inputs(tile_mm, opts)?;
+    if mesh.len() != garment.pieces.len() {
+        return Err(SixfoldError::Options(format!(
+            "the mesh has {} pieces but garment '{}' has {}",
+            mesh.len(),
+            garment.name,
+            garment.pieces.len()
+        )));
+    }
+    let edges = boundary_edges::fine_counts(garment, mesh, opts.curve_tolerance_mm);
+    let pieces: Vec<assemble::PieceOutcome> = mesh
+        .par_iter()
+        .enumerate()
+        .map(|(pi, pm)| assemble::piece(garment, pi, pm, &edges[pi], opts))
+        .collect::<Result<_, _>>()?;
+    let mut stats = SixfoldStats::default();
+    let total_area: f64 = pieces.iter().map(|p| p.area_mm2).sum::<f64>().max(f64::MIN_POSITIVE);
+    let weighted = |f: fn(&assemble::PieceOutcome) -> f64| {
+        pieces.iter().map(|p| f(p) * p.area_mm2).sum::<f64>() / total_area
+    };
+    // Percentiles over the whole garment come from the pooled per-triangle values.
+    let pooled = |f: fn(&assemble::PieceOutcome) -> &Vec<(f64, f64)>| {
+        let mut all: Vec<(f64, f64)> = pieces.iter().flat_map(|p| f(p).iter().copied()).collect();
+        assemble::weighted_percentile(&mut all, 0.95)
+    };
+    stats.triangles = pieces.iter().map(|p| p.coarse_triangles).sum();
+    stats.output_triangles = pieces.iter().map(|p| p.param.triangles.len()).sum();
+    stats.curved_triangles_refined = pieces.iter().map(|p| p.refined).sum();
+    stats.mean_edge_mm = weighted(|p| p.mean_edge_mm);
+    stats.conformal_p95_meshed = pooled(|p| &p.distortion_meshed);
+    stats.conformal_p95_smoothed = pooled(|p| &p.distortion_smoothed);
+    stats.conformal_p95_final = pooled(|p| &p.distortion_final);
+    let sum = |f: fn(&assemble::PieceOutcome) -> seam_grading::Alignment| {
+        pieces.iter().map(f).fold(seam_grading::Alignment::default(), |a, b| {
+            seam_grading::Alignment { parallel: a.parallel + b.parallel, total: a.total + b.total }
+        })
+    };
+    stats.seam_alignment_before = sum(|p| p.alignment_before).fraction();
+    stats.seam_alignment_after = sum(|p| p.alignment_after).fraction();
+    stats.timings.tiles_ms = start.elapsed().as_secs_f64() * 1e3;
+    stats.timings.total_ms = stats.timings.tiles_ms;
+    let parameterization = Parameterization {
+        method: "sixfold".to_string(),
+        group: group.name,
+        lattice: group.lattice,
+        tile_mm,
+        pieces: pieces.into_iter().map(|p| p.param).collect::<Vec<PieceParam>>(),
+    };
+    Ok(SixfoldResult { parameterization, stats })
+}
