@@ -1,13 +1,179 @@
-//! `unseam inspect`.
+//! `unseam inspect GARMENT`: a readable table of a garment — pieces (area, perimeter, each
+//! segment's kind and length and the seam it is in), seams (both sides, both lengths, mismatch,
+//! direction), then the loader's warnings. Any format [`load_garment`] reads.
 
-use anyhow::{Result, bail};
+use anyhow::Result;
+use std::fmt::Write as _;
+use std::path::PathBuf;
 use std::process::ExitCode;
+use unseam_garment::{Curve, Garment, Loaded, SegmentRef, load_garment};
 
 /// Arguments of `unseam inspect`.
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// The garment: `*.unseam.json` or a GarmentCode specification JSON.
+    pub garment: PathBuf,
+}
 
 /// Run `unseam inspect`.
-pub fn run(_args: Args) -> Result<ExitCode> {
-    bail!("'unseam inspect' is not built yet")
+pub fn run(args: Args) -> Result<ExitCode> {
+    let loaded = load_garment(&args.garment)?;
+    print!("{}", report(&loaded, &args.garment.display().to_string()));
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Rows of cells printed with every column padded to its widest cell.
+struct Table {
+    rows: Vec<Vec<String>>,
+    right: Vec<bool>,
+}
+
+impl Table {
+    fn new(header: &[&str], right: &[bool]) -> Self {
+        Table { rows: vec![header.iter().map(|s| s.to_string()).collect()], right: right.to_vec() }
+    }
+
+    fn push(&mut self, row: Vec<String>) {
+        self.rows.push(row);
+    }
+
+    fn render(&self, indent: &str) -> String {
+        let cols = self.rows.iter().map(Vec::len).max().unwrap_or(0);
+        let width: Vec<usize> = (0..cols)
+            .map(|c| {
+                self.rows
+                    .iter()
+                    .filter_map(|r| r.get(c))
+                    .map(|s| s.chars().count())
+                    .max()
+                    .unwrap_or(0)
+            })
+            .collect();
+        let mut out = String::new();
+        for row in &self.rows {
+            let mut line = String::from(indent);
+            for (c, cell) in row.iter().enumerate() {
+                let pad = width[c] - cell.chars().count();
+                if self.right.get(c).copied().unwrap_or(false) {
+                    line.push_str(&" ".repeat(pad));
+                    line.push_str(cell);
+                } else {
+                    line.push_str(cell);
+                    line.push_str(&" ".repeat(pad));
+                }
+                line.push_str("  ");
+            }
+            out.push_str(line.trim_end());
+            out.push('\n');
+        }
+        out
+    }
+}
+
+/// A whole number for a table (never "-0").
+fn whole(x: f64) -> String {
+    format!("{}", x.round() + 0.0)
+}
+
+fn kind(curve: &Curve) -> &'static str {
+    match curve {
+        Curve::Line(_) => "line",
+        Curve::Cubic(_) => "cubic",
+    }
+}
+
+/// The whole report as text.
+fn report(loaded: &Loaded, source: &str) -> String {
+    let g: &Garment = &loaded.garment;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "garment '{}' ({source}): {} pieces, {} seams, {} warnings\n",
+        g.name,
+        g.pieces.len(),
+        g.seams.len(),
+        loaded.warnings.len()
+    );
+    let mut pieces = Table::new(
+        &["piece", "segments", "area mm²", "perimeter mm", "seen from", "placement"],
+        &[false, true, true, true, false, false],
+    );
+    for p in &g.pieces {
+        let placement = p.placement.as_ref().map_or("-".to_string(), |pl| {
+            format!(
+                "at ({}, {}, {}) mm, rotated ({}, {}, {})°",
+                whole(pl.translation_mm[0]),
+                whole(pl.translation_mm[1]),
+                whole(pl.translation_mm[2]),
+                whole(pl.rotation_deg[0]),
+                whole(pl.rotation_deg[1]),
+                whole(pl.rotation_deg[2])
+            )
+        });
+        let side = match &p.placement {
+            Some(pl) if pl.mirrored => "printed side (mirrored on import)",
+            _ => "printed side",
+        };
+        pieces.push(vec![
+            p.name.clone(),
+            p.boundary.len().to_string(),
+            format!("{:.1}", p.area()),
+            format!("{:.1}", p.perimeter()),
+            side.to_string(),
+            placement,
+        ]);
+    }
+    let _ = writeln!(out, "pieces\n{}", pieces.render("  "));
+
+    for (pi, p) in g.pieces.iter().enumerate() {
+        let _ = writeln!(out, "piece '{}'", p.name);
+        let mut t =
+            Table::new(&["segment", "kind", "length mm", "sewn to"], &[false, false, true, false]);
+        for (si, s) in p.boundary.iter().enumerate() {
+            let r = SegmentRef { piece: pi, segment: si };
+            let sewn = match g.seam_of(r) {
+                Some((k, is_b)) => {
+                    let seam = &g.seams[k];
+                    g.segment_name(if is_b { seam.a } else { seam.b })
+                }
+                None => "-".to_string(),
+            };
+            t.push(vec![s.id.clone(), kind(&s.curve).into(), format!("{:.2}", s.length()), sewn]);
+        }
+        let _ = writeln!(out, "{}", t.render("  "));
+    }
+
+    let mut seams = Table::new(
+        &["seam", "a", "length mm", "b", "length mm", "mismatch", "direction"],
+        &[true, false, true, false, true, true, false],
+    );
+    for (k, s) in g.seams.iter().enumerate() {
+        let (la, lb) = (g.segment(s.a).length(), g.segment(s.b).length());
+        let mismatch = 100.0 * (la - lb).abs() / la.max(lb);
+        let dir = if s.same_direction {
+            "same (right to wrong): a(s) meets b(s)"
+        } else {
+            "opposite: a(s) meets b(1-s)"
+        };
+        seams.push(vec![
+            k.to_string(),
+            g.segment_name(s.a),
+            format!("{la:.2}"),
+            g.segment_name(s.b),
+            format!("{lb:.2}"),
+            format!("{mismatch:.2} %"),
+            dir.into(),
+        ]);
+    }
+    let _ = writeln!(out, "seams\n{}", seams.render("  "));
+
+    if loaded.warnings.is_empty() {
+        let _ = writeln!(out, "warnings: none");
+    } else {
+        let _ = writeln!(out, "warnings");
+        for w in &loaded.warnings {
+            let _ = writeln!(out, "  {w}");
+        }
+    }
+    out
 }

@@ -41,12 +41,12 @@ impl fmt::Display for At {
 #[non_exhaustive]
 pub enum GarmentError {
     /// The file could not be read.
-    #[error("{file}: cannot read the file: {source}; check the path and its permissions")]
+    #[error("{file}: cannot read the file ({error}); check the path and its permissions")]
     Io {
         /// Source name.
         file: String,
         /// The operating system's error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// The text is not valid JSON, or a field has the wrong shape.
     #[error("{file}:{line}:{column}: {message}")]
@@ -104,6 +104,17 @@ pub enum GarmentError {
         file: String,
         /// What, and what to do instead.
         problem: String,
+    },
+    /// A GarmentCode `units_in_meter` that is not a positive number.
+    #[error(
+        "{file}: \"units_in_meter\": {value} is not a positive number of file units per metre; \
+         GarmentCode writes 100 (centimetres)"
+    )]
+    BadUnitsInMeter {
+        /// Source name.
+        file: String,
+        /// The value found.
+        value: f64,
     },
     /// The garment has no pieces.
     #[error("{file}: the garment has no pieces; add at least one piece")]

@@ -12,6 +12,10 @@
 //!
 //! Entry point: [`load_garment`] (format detected by content) → [`Loaded`] `{ garment, warnings }`.
 
+// `GarmentError` names file, piece, segment and the points involved, so it is larger than
+// clippy's 128-byte default; it is returned at most once per load, never in a loop.
+#![allow(clippy::result_large_err)]
+
 mod crossing;
 mod error;
 mod garment;

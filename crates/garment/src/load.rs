@@ -45,7 +45,7 @@ pub fn detect_format(text: &str, source_name: &str) -> Result<Format, GarmentErr
 pub fn load_garment(path: &Path) -> Result<Loaded, GarmentError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path)
-        .map_err(|source| GarmentError::Io { file: file.clone(), source })?;
+        .map_err(|error| GarmentError::Io { file: file.clone(), error })?;
     load_text(&text, &file)
 }
 

@@ -56,10 +56,7 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
     let json: GcFile = serde_json::from_str(text).map_err(|e| GarmentError::json(file, &e))?;
     let units_in_meter = json.properties.units_in_meter.unwrap_or(100.0);
     if !(units_in_meter.is_finite() && units_in_meter > 0.0) {
-        return Err(GarmentError::UnknownUnits {
-            file: file.into(),
-            units: format!("units_in_meter = {units_in_meter}"),
-        });
+        return Err(GarmentError::BadUnitsInMeter { file: file.into(), value: units_in_meter });
     }
     if json.properties.curvature_coords.as_deref() == Some("absolute") {
         return Err(GarmentError::Unsupported {
