@@ -390,3 +390,15 @@ fn clockwise_native_piece_in_cm_is_oriented() {
     }
     assert!(m.pieces[0].signed_area() < 0.0);
 }
+
+/// The complete example in `docs/format.md` loads, and is `examples/dart.unseam.json`.
+#[test]
+fn the_documented_example_loads_and_is_the_dart_example() {
+    let doc =
+        std::fs::read_to_string(root().join("docs/format.md")).unwrap_or_else(|e| panic!("{e}"));
+    let start = doc.find("```json\n").map(|i| i + 8).unwrap_or_else(|| panic!("no json block"));
+    let len = doc[start..].find("```").unwrap_or_else(|| panic!("unterminated json block"));
+    let from_doc =
+        read_native(&doc[start..start + len], "docs/format.md").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(from_doc.garment, load(&root().join("examples/dart.unseam.json")).garment);
+}
