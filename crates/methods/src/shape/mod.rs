@@ -19,6 +19,9 @@
 //! T a symmetry of every p4/p4m/p4g print (origin on a 4-fold centre, unit square lattice); every
 //! pattern triangle is counter-clockwise, or [`shape`] fails with [`ShapeError::Folded`].
 
+// The linear algebra here is written with indices exactly as in the formulas it implements.
+#![allow(clippy::needless_range_loop)]
+
 pub mod boundary;
 pub mod dense;
 pub mod harmonic;
@@ -68,8 +71,9 @@ pub enum FreeBoundary {
     Natural,
 }
 
-/// Options of the method.
-#[derive(Debug, Clone, PartialEq)]
+/// Options of the method (defaults: transfer seams, blended seam curves, natural free
+/// boundaries, 5 mm / 28° mesh, exact search budget, fail on folds).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct ShapeOptions {
     /// Seam handling in the harmonic map. Default [`SeamMode::Transfer`].
     pub seams: SeamMode,
@@ -85,18 +89,6 @@ pub struct ShapeOptions {
     pub allow_folds: bool,
 }
 
-impl Default for ShapeOptions {
-    fn default() -> Self {
-        ShapeOptions {
-            seams: SeamMode::default(),
-            seam_curve: SeamCurve::default(),
-            free_boundary: FreeBoundary::default(),
-            mesh: MeshOptions::default(),
-            budget: SearchBudget::default(),
-            allow_folds: false,
-        }
-    }
-}
 
 /// A seam the method could not make continuous, and why.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
