@@ -137,7 +137,9 @@ fn point_in(domain: &[Point], rng: &mut ChaCha8Rng) -> Point {
 }
 
 fn design(group: &Group, seed: u64) -> (Rgb, Rgb, Vec<Shape>) {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x756e_7365_616d);
+    // The group takes part in the seed so each group's default motif has its own palette.
+    let salt = crate::GroupName::ALL.iter().position(|g| *g == group.name).unwrap_or(0) as u64;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x756e_7365_616d ^ (salt << 40));
     let domain = group.fundamental_domain();
     let order = group.cosets().len() as f64;
     // Length scale: side of a square with the fundamental domain's area.
