@@ -28,7 +28,7 @@ pub struct Args {
 
 /// Run `unseam check`.
 pub fn run(args: Args) -> Result<ExitCode> {
-    if !(args.max_seam_mm >= 0.0) {
+    if args.max_seam_mm.is_nan() || args.max_seam_mm < 0.0 {
         bail!("--max-seam-mm must be a number ≥ 0, got {}", args.max_seam_mm);
     }
     let garment_path = args.outdir.join("garment.unseam.json");

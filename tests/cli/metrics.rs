@@ -1,1 +1,129 @@
-//! Command-line tests: metrics.
+//! Command-line tests: metrics — `unseam check` on run folders holding the naive baseline of
+//! every shared garment, the report files it writes, and its errors.
+
+use crate::util::{GARMENTS, data, stderr, stdout, temp_dir, unseam};
+use std::path::{Path, PathBuf};
+use unseam_wallpaper::{Group, GroupName};
+
+const TILE_MM: f64 = 40.0;
+
+/// A run folder (unique to `test`) with the garment and its naive parameterization (p6m, 40 mm tiles); returns
+/// the folder and the seam and piece names.
+fn naive_run_folder(name: &str, test: &str) -> (PathBuf, Vec<String>, Vec<String>) {
+    let loaded = unseam_garment::load_garment(&data(&format!("garmentcode/{name}.json")))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let garment = loaded.garment;
+    let mesh = unseam_mesh::mesh_garment(&garment, &unseam_mesh::MeshOptions::default())
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    let group = Group::new(GroupName::P6m);
+    let param = unseam_methods::naive::naive(&garment, &mesh, &group, TILE_MM);
+    let dir = temp_dir(&format!("{test}-{name}"));
+    let write = |p: &Path, text: String| {
+        std::fs::write(p, text).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+    };
+    write(&dir.join("garment.unseam.json"), unseam_garment::write_native(&garment));
+    write(&dir.join("parameterization.json"), unseam_param::write_parameterization_json(&param));
+    let seams = garment
+        .seams
+        .iter()
+        .map(|s| format!("{}~{}", garment.segment_name(s.a), garment.segment_name(s.b)))
+        .collect();
+    let pieces = garment.pieces.iter().map(|p| p.name.clone()).collect();
+    (dir, seams, pieces)
+}
+
+#[test]
+fn check_fails_the_naive_baseline_on_every_garment_and_prints_every_seam() {
+    for name in GARMENTS {
+        let (dir, seams, pieces) = naive_run_folder(name, "check-all");
+        let out = unseam(["check".as_ref(), dir.as_os_str()]);
+        let text = stdout(&out);
+        assert_eq!(out.status.code(), Some(1), "{name}: {}\n{}", text, stderr(&out));
+        assert!(text.contains("FAIL:"), "{name}: {text}");
+        for s in &seams {
+            assert!(text.contains(s.as_str()), "{name}: seam {s} missing from\n{text}");
+        }
+        for p in &pieces {
+            assert!(text.lines().any(|l| l.starts_with(p.as_str())), "{name}: piece {p}");
+        }
+        // A threshold above any naive break (≤ √2/2 tile) passes.
+        let out =
+            unseam(["check".as_ref(), dir.as_os_str(), "--max-seam-mm".as_ref(), "100".as_ref()]);
+        assert_eq!(out.status.code(), Some(0), "{name}: {}", stdout(&out));
+        assert!(stdout(&out).contains("ok: every seam within 100 mm"));
+    }
+}
+
+/// Mean absolute RGB difference between two rows of an image.
+fn row_difference(img: &image::RgbaImage, y0: u32, y1: u32) -> f64 {
+    let w = img.width();
+    let mut sum = 0.0;
+    for x in 8..w - 8 {
+        let (a, b) = (img.get_pixel(x, y0).0, img.get_pixel(x, y1).0);
+        sum += (0..3).map(|c| (a[c] as f64 - b[c] as f64).abs()).sum::<f64>();
+    }
+    sum / (w - 16) as f64
+}
+
+#[test]
+fn check_writes_a_report_whose_strips_show_the_naive_breaks() {
+    let (dir, seams, pieces) = naive_run_folder("tshirt", "check-report");
+    let out = unseam([
+        "check".as_ref(),
+        dir.as_os_str(),
+        "--write-report".as_ref(),
+        "--tile".as_ref(),
+        "builtin:p6m".as_ref(),
+    ]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap_or_default();
+    assert!(!html.contains("http://") && !html.contains("https://"), "no network");
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap_or_default())
+            .unwrap_or_default();
+    assert_eq!(report["format"], "unseam-report");
+    assert_eq!(report["metrics"]["seams"].as_array().map(Vec::len), Some(seams.len()));
+    let (mut across, mut within) = (0.0, 0.0);
+    for s in &seams {
+        let rel = format!("strips/{s}.png");
+        assert!(html.contains(&rel), "report.html does not show {rel}");
+        let img = image::open(dir.join(&rel)).unwrap_or_else(|e| panic!("{rel}: {e}")).to_rgba8();
+        let mid = img.height() / 2;
+        // Rows just above and below the seam line vs two neighbouring rows inside side a (the
+        // naive strips measure about 3×; a continuous print gives about 1×).
+        across += row_difference(&img, mid - 1, mid);
+        within += row_difference(&img, mid - 2, mid - 1);
+    }
+    assert!(across > 2.0 * within, "the break must stand out: across {across}, within {within}");
+    for p in &pieces {
+        let rel = format!("heatmaps/{p}.png");
+        assert!(html.contains(&rel));
+        let img = image::open(dir.join(&rel)).unwrap_or_else(|e| panic!("{rel}: {e}"));
+        assert!(img.width() >= 320 && img.height() > 44);
+    }
+}
+
+#[test]
+fn check_without_a_parameterization_names_the_file_and_exits_2() {
+    let (dir, _, _) = naive_run_folder("circle_skirt", "check-no-param");
+    std::fs::remove_file(dir.join("parameterization.json")).unwrap_or_default();
+    let out = unseam(["check".as_ref(), dir.as_os_str()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(err.starts_with("error:") && err.contains("parameterization.json"), "{err}");
+}
+
+#[test]
+fn check_of_a_parameterization_missing_a_piece_lists_the_problem_and_exits_2() {
+    let (dir, _, _) = naive_run_folder("skirt_8_panels", "check-no-piece");
+    let path = dir.join("parameterization.json");
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap_or_default())
+            .unwrap_or_default();
+    let removed = v["pieces"].as_array_mut().and_then(|a| a.pop()).unwrap_or_default();
+    std::fs::write(&path, v.to_string()).unwrap_or_default();
+    let out = unseam(["check".as_ref(), dir.as_os_str()]);
+    assert_eq!(out.status.code(), Some(2), "{}", stdout(&out));
+    let piece = removed["name"].as_str().unwrap_or("?");
+    assert!(stdout(&out).contains(&format!("piece '{piece}' has no parameterization")));
+}

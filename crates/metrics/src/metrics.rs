@@ -121,9 +121,9 @@ pub struct MetricsError {
 }
 
 impl Metrics {
-    /// The seams whose C0 max exceeds `max_seam_mm`.
+    /// The seams whose C0 max exceeds `max_seam_mm` (a NaN C0 counts as exceeding).
     pub fn seams_over(&self, max_seam_mm: f64) -> impl Iterator<Item = &SeamMetrics> {
-        self.seams.iter().filter(move |s| !(s.c0_max_mm <= max_seam_mm))
+        self.seams.iter().filter(move |s| s.c0_max_mm.is_nan() || s.c0_max_mm > max_seam_mm)
     }
 }
 

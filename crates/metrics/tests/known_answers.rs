@@ -263,3 +263,37 @@ fn report_files_are_complete_and_deterministic() {
     let html = String::from_utf8(files[4].1.clone()).unwrap();
     assert!(html.contains("strips/left.right~right.left.png") && !html.contains("http"));
 }
+
+/// Mean RGB difference between the rows just above and below the strip's seam line, over the
+/// mean difference between two neighbouring rows inside side a.
+fn strip_break_ratio(m: impl Fn(Point) -> Point) -> f64 {
+    use unseam_metrics::MeshBoundary;
+    use unseam_metrics::report::{StripSide, seam_strip};
+    let g = two_rectangles();
+    let left = grid_mesh("left", 10, 6, |p| (p.to_vec2() / TILE_MM).to_point());
+    let right = grid_mesh("right", 7, 5, |p| m(Point::new(p.x + W, p.y)));
+    let (bl, br) = (MeshBoundary::new(&left), MeshBoundary::new(&right));
+    let tile = unseam_wallpaper::Tile::builtin("builtin:p1").unwrap();
+    let a = StripSide { param: &left, boundary: &bl };
+    let b = StripSide { param: &right, boundary: &br };
+    let c = seam_strip(&g, &g.seams[0], a, b, &tile, TILE_MM);
+    let (w, mid) = (c.width as usize, c.height as usize / 2);
+    let row_diff = |y0: usize, y1: usize| {
+        (8..w - 8)
+            .map(|x| {
+                let (p, q) = (c.rgba[y0 * w + x], c.rgba[y1 * w + x]);
+                (0..3).map(|k| (p[k] as f64 - q[k] as f64).abs()).sum::<f64>()
+            })
+            .sum::<f64>()
+    };
+    row_diff(mid - 1, mid) / row_diff(mid - 2, mid - 1).max(1e-9)
+}
+
+#[test]
+fn the_strip_of_a_continuous_seam_has_no_line_and_a_shifted_one_does() {
+    let continuous = strip_break_ratio(|p| (p.to_vec2() / TILE_MM).to_point());
+    let shifted = strip_break_ratio(|p| (p.to_vec2() / TILE_MM + Vec2::new(0.3, 0.2)).to_point());
+    println!("strip break ratio: continuous {continuous:.2}, shifted {shifted:.2}");
+    assert!(continuous < 1.5, "continuous print, ratio {continuous}");
+    assert!(shifted > 3.0, "shifted print, ratio {shifted}");
+}

@@ -18,17 +18,15 @@ pub fn conformal_colour(c: f64) -> [u8; 4] {
 
 /// Render one piece's heat map from its per-triangle distortion.
 pub fn heat_map(piece: &PieceParam, tris: &[TriangleDistortion]) -> Canvas {
-    let (mut lo, mut hi) = (kurbo::Point::new(f64::INFINITY, f64::INFINITY), kurbo::Point::ZERO);
-    hi.x = f64::NEG_INFINITY;
-    hi.y = f64::NEG_INFINITY;
-    for v in &piece.vertices {
-        lo = kurbo::Point::new(lo.x.min(v.x), lo.y.min(v.y));
-        hi = kurbo::Point::new(hi.x.max(v.x), hi.y.max(v.y));
-    }
-    if !(lo.x.is_finite() && hi.x.is_finite()) {
-        lo = kurbo::Point::ZERO;
-        hi = kurbo::Point::new(1.0, 1.0);
-    }
+    let fold = |f: fn(f64, f64) -> f64, init: f64| {
+        piece.vertices.iter().fold((init, init), |(x, y), v| (f(x, v.x), f(y, v.y)))
+    };
+    let (lo, hi) = (fold(f64::min, f64::INFINITY), fold(f64::max, f64::NEG_INFINITY));
+    let (lo, hi) = if lo.0.is_finite() && hi.0.is_finite() {
+        (kurbo::Point::new(lo.0, lo.1), kurbo::Point::new(hi.0, hi.1))
+    } else {
+        (kurbo::Point::ZERO, kurbo::Point::new(1.0, 1.0))
+    };
     let size = (hi.x - lo.x).max(hi.y - lo.y).max(1e-6);
     let px_per_mm = (900.0 / size).min(2.0);
     let margin = 12.0;
