@@ -6,6 +6,7 @@
 
 mod atomic;
 mod cli;
+mod pipeline;
 
 use clap::Parser;
 use std::process::ExitCode;

@@ -1,22 +1,156 @@
-//! `unseam run` and `unseam demo`.
+//! `unseam run` and `unseam demo`: parse the settings (flags or a TOML job file), hand them to
+//! the pipeline (`src/pipeline`), print where the files are.
 
+use crate::pipeline::{self, Summary, job::Job};
 use anyhow::{Result, bail};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Arguments of `unseam run`.
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Garment: `*.unseam.json`, GarmentCode JSON, or `builtin:tshirt`.
+    pub garment: Option<String>,
+    /// Tile image, or `builtin:NAME` (e.g. `builtin:p6m`).
+    #[arg(long)]
+    pub pattern: Option<String>,
+    /// Wallpaper group of the print (default: the built-in motif's own).
+    #[arg(long)]
+    pub group: Option<String>,
+    /// Printed length of the tile's first lattice vector, mm [default: 60].
+    #[arg(long)]
+    pub tile_mm: Option<f64>,
+    /// Method: auto, naive, sixfold, shape [default: auto = best for the group].
+    #[arg(long)]
+    pub method: Option<String>,
+    /// Print resolution [default: 150].
+    #[arg(long)]
+    pub dpi: Option<f64>,
+    /// Seam allowance, mm [default: 10].
+    #[arg(long)]
+    pub allowance_mm: Option<f64>,
+    /// Fabric roll width, mm [default: 1067 = 42"].
+    #[arg(long)]
+    pub fabric_width_mm: Option<f64>,
+    /// Marks overlay: full or none [default: full].
+    #[arg(long)]
+    pub marks: Option<String>,
+    /// Use a tile even if it fails its group's symmetry check.
+    #[arg(long)]
+    pub force_symmetry: bool,
+    /// Read the settings from a TOML job file (flags given as well override it).
+    #[arg(long)]
+    pub job: Option<PathBuf>,
+    /// Output folder.
+    #[arg(short = 'o', long = "out")]
+    pub out: PathBuf,
+    /// No progress bars.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
 
 /// Arguments of `unseam demo`.
 #[derive(clap::Args)]
-pub struct DemoArgs {}
-
-/// Run `unseam run`.
-pub fn run(_args: Args) -> Result<ExitCode> {
-    bail!("'unseam run' is not built yet")
+pub struct DemoArgs {
+    /// Output folder.
+    #[arg(short = 'o', long = "out", default_value = "unseam-demo")]
+    pub out: PathBuf,
+    /// No progress bars.
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
-/// Run `unseam demo`.
-pub fn demo(_args: DemoArgs) -> Result<ExitCode> {
-    bail!("'unseam demo' is not built yet")
+fn job_from(a: &Args) -> Result<Job> {
+    let mut job = match &a.job {
+        Some(p) => Job::read(p)?,
+        None => {
+            let (Some(garment), Some(pattern)) = (&a.garment, &a.pattern) else {
+                bail!("give a GARMENT and --pattern TILE|builtin:NAME, or --job job.toml");
+            };
+            Job {
+                garment: garment.clone(),
+                pattern: pattern.clone(),
+                group: String::new(),
+                tile_mm: pipeline::job::DEFAULT_TILE_MM,
+                method: "auto".into(),
+                dpi: pipeline::job::DEFAULT_DPI,
+                allowance_mm: pipeline::job::DEFAULT_ALLOWANCE_MM,
+                fabric_width_mm: pipeline::job::DEFAULT_FABRIC_WIDTH_MM,
+                marks: "full".into(),
+                force_symmetry: false,
+            }
+        }
+    };
+    if let Some(g) = &a.garment {
+        job.garment = g.clone();
+    }
+    if let Some(p) = &a.pattern {
+        job.pattern = p.clone();
+    }
+    if let Some(g) = &a.group {
+        job.group = g.clone();
+    }
+    if let Some(v) = a.tile_mm {
+        job.tile_mm = v;
+    }
+    if let Some(m) = &a.method {
+        job.method = m.clone();
+    }
+    if let Some(v) = a.dpi {
+        job.dpi = v;
+    }
+    if let Some(v) = a.allowance_mm {
+        job.allowance_mm = v;
+    }
+    if let Some(v) = a.fabric_width_mm {
+        job.fabric_width_mm = v;
+    }
+    if let Some(m) = &a.marks {
+        job.marks = m.clone();
+    }
+    job.force_symmetry |= a.force_symmetry;
+    Ok(job)
+}
+
+fn print_summary(s: &Summary) {
+    println!(
+        "{}: {} pieces, method {}, {:.0} mm of {:.0} mm fabric, {:.2} s",
+        s.garment, s.pieces, s.method, s.fabric_length_mm, s.fabric_width_mm, s.seconds
+    );
+    println!("{}", s.metrics_line.trim_end());
+    for w in &s.warnings {
+        println!("warning: {w}");
+    }
+    println!("wrote {} files into {}", s.files.len(), s.out_dir.display());
+}
+
+/// Run `unseam run`.
+pub fn run(args: Args) -> Result<ExitCode> {
+    let job = job_from(&args)?;
+    let summary = pipeline::run(&job, args.job.as_deref(), &args.out, args.quiet)?;
+    print_summary(&summary);
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Run `unseam demo`: the embedded tshirt, the p6m motif, the best method for it.
+pub fn demo(args: DemoArgs) -> Result<ExitCode> {
+    let job = Job {
+        garment: pipeline::job::BUILTIN_TSHIRT.into(),
+        pattern: "builtin:p6m".into(),
+        group: String::new(),
+        tile_mm: pipeline::job::DEFAULT_TILE_MM,
+        method: "auto".into(),
+        dpi: pipeline::job::DEFAULT_DPI,
+        allowance_mm: pipeline::job::DEFAULT_ALLOWANCE_MM,
+        fabric_width_mm: pipeline::job::DEFAULT_FABRIC_WIDTH_MM,
+        marks: "full".into(),
+        force_symmetry: false,
+    };
+    let summary = pipeline::run(&job, None, &args.out, args.quiet)?;
+    print_summary(&summary);
+    let d = summary.out_dir.display();
+    println!("open {d}/report.html for the seam report, {d}/preview.png for all pieces,");
+    println!("{d}/layout.pdf to print, {d}/garment.glb in any glTF viewer;");
+    println!("repeat or vary it with: unseam run --job {d}/job.toml -o OTHER_DIR");
+    Ok(ExitCode::SUCCESS)
 }

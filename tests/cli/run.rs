@@ -1,1 +1,422 @@
-//! Command-line tests: run.
+//! Command-line tests: `unseam run` and `unseam demo` — the print-ready files (issue 5).
+//!
+//! One run per configuration is shared by the tests (a `OnceLock`), since a run renders the whole
+//! tshirt at print resolution.
+
+use crate::util::{data, stderr, stdout, temp_dir, unseam};
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+use unseam_garment::{ARCLEN_ACCURACY_MM, Garment};
+
+const DPI: f64 = 100.0;
+const ALLOWANCE_MM: f64 = 10.0;
+
+/// Run the tshirt with `builtin:p6m` through `method` (marks off) once; the output folder.
+fn run_once(method: &str) -> PathBuf {
+    static SIX: OnceLock<PathBuf> = OnceLock::new();
+    static NAIVE: OnceLock<PathBuf> = OnceLock::new();
+    let cell = if method == "naive" { &NAIVE } else { &SIX };
+    cell.get_or_init(|| {
+        let out = temp_dir(&format!("run-{method}"));
+        let o = unseam([
+            "run".as_ref(),
+            data("garmentcode/tshirt.json").as_os_str(),
+            "--pattern".as_ref(),
+            "builtin:p6m".as_ref(),
+            "--method".as_ref(),
+            method.as_ref(),
+            "--dpi".as_ref(),
+            DPI.to_string().as_ref(),
+            "--marks".as_ref(),
+            "none".as_ref(),
+            "-q".as_ref(),
+            "-o".as_ref(),
+            out.as_os_str(),
+        ]);
+        assert!(o.status.success(), "run {method} failed: {}", stderr(&o));
+        out
+    })
+    .clone()
+}
+
+fn tshirt() -> Garment {
+    unseam_garment::load_garment(&data("garmentcode/tshirt.json")).expect("tshirt").garment
+}
+
+struct Png {
+    w: u32,
+    h: u32,
+    rgba: Vec<u8>,
+    ppm: Option<u32>,
+}
+
+/// The pixels per metre of a PNG's pHYs chunk and whether it has an sRGB chunk (chunk scan).
+fn png_chunks(bytes: &[u8]) -> (Option<u32>, bool) {
+    let (mut ppm, mut srgb, mut k) = (None, false, 8);
+    while k + 8 <= bytes.len() {
+        let len = u32::from_be_bytes([bytes[k], bytes[k + 1], bytes[k + 2], bytes[k + 3]]) as usize;
+        let kind = &bytes[k + 4..k + 8];
+        if kind == b"pHYs" && bytes[k + 16] == 1 {
+            ppm = Some(u32::from_be_bytes([
+                bytes[k + 8],
+                bytes[k + 9],
+                bytes[k + 10],
+                bytes[k + 11],
+            ]));
+        }
+        srgb |= kind == b"sRGB";
+        if kind == b"IDAT" {
+            break;
+        }
+        k += 12 + len;
+    }
+    (ppm, srgb)
+}
+
+fn read_png(p: &Path) -> Png {
+    let bytes = std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    let (ppm, srgb) = png_chunks(&bytes);
+    assert!(srgb, "{}: no sRGB chunk", p.display());
+    let img = image::load_from_memory(&bytes).expect("png decodes");
+    assert!(img.color().has_alpha(), "{}: no alpha", p.display());
+    let img = img.to_rgba8();
+    Png { w: img.width(), h: img.height(), rgba: img.into_raw(), ppm }
+}
+
+impl Png {
+    fn at(&self, x: f64, y: f64) -> Option<[u8; 4]> {
+        if x < 0.0 || y < 0.0 || x >= self.w as f64 || y >= self.h as f64 {
+            return None;
+        }
+        let k = 4 * (y as usize * self.w as usize + x as usize);
+        Some([self.rgba[k], self.rgba[k + 1], self.rgba[k + 2], self.rgba[k + 3]])
+    }
+}
+
+/// The piece image's mm → pixel map: the frame is the piece's bounding box grown by the
+/// allowance, at the DPI (docs/output.md).
+struct Frame {
+    left: f64,
+    top: f64,
+    k: f64,
+}
+
+impl Frame {
+    fn of(g: &Garment, piece: usize) -> Frame {
+        let (lo, hi) = g.pieces[piece].bounding_box();
+        Frame { left: lo.x - ALLOWANCE_MM, top: hi.y + ALLOWANCE_MM, k: DPI / 25.4 }
+    }
+    fn px(&self, p: unseam_geom::Point) -> (f64, f64) {
+        ((p.x - self.left) * self.k, (self.top - p.y) * self.k)
+    }
+}
+
+/// The piece boundary as a fine polyline (mm).
+fn outline(g: &Garment, piece: usize) -> Vec<unseam_geom::Point> {
+    let mut v = Vec::new();
+    for seg in &g.pieces[piece].boundary {
+        for i in 0..64 {
+            v.push(seg.curve.eval(i as f64 / 64.0));
+        }
+    }
+    v
+}
+
+fn dist_to_polyline(p: unseam_geom::Point, poly: &[unseam_geom::Point]) -> f64 {
+    let mut best = f64::INFINITY;
+    for i in 0..poly.len() {
+        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+        let d = b - a;
+        let t = ((p - a).dot(d) / d.hypot2().max(1e-300)).clamp(0.0, 1.0);
+        best = best.min((p - a.lerp(b, t)).hypot());
+    }
+    best
+}
+
+fn colour_diff(a: [u8; 4], b: [u8; 4]) -> f64 {
+    (0..3).map(|c| (a[c] as f64 - b[c] as f64).abs()).sum::<f64>() / 3.0
+}
+
+#[test]
+fn piece_pngs_have_the_physical_size_dpi_and_alpha_of_the_cut_piece() {
+    let out = run_once("sixfold");
+    let g = tshirt();
+    for (pi, piece) in g.pieces.iter().enumerate() {
+        let png = read_png(&out.join("pieces").join(format!("{}.png", piece.name)));
+        let (lo, hi) = piece.bounding_box();
+        let k = DPI / 25.4;
+        let want_w = (hi.x - lo.x + 2.0 * ALLOWANCE_MM) * k;
+        let want_h = (hi.y - lo.y + 2.0 * ALLOWANCE_MM) * k;
+        assert!(
+            (png.w as f64 - want_w).abs() <= 1.0,
+            "{}: width {} vs {want_w}",
+            piece.name,
+            png.w
+        );
+        assert!(
+            (png.h as f64 - want_h).abs() <= 1.0,
+            "{}: height {} vs {want_h}",
+            piece.name,
+            png.h
+        );
+        assert_eq!(png.ppm, Some((DPI / 0.0254).round() as u32), "{}: pHYs", piece.name);
+        // Alpha: 255 within the cut line, 0 outside, away from the 1.5 px rounding zone; the
+        // allowance band is never transparent and never one flat colour.
+        let f = Frame::of(&g, pi);
+        let poly = outline(&g, pi);
+        let margin_mm = 1.5 / k;
+        let mut band: Vec<[u8; 4]> = Vec::new();
+        let mut checked = 0;
+        for y in (0..png.h).step_by(5) {
+            for x in (0..png.w).step_by(5) {
+                let p = unseam_geom::Point::new(
+                    f.left + (x as f64 + 0.5) / k,
+                    f.top - (y as f64 + 0.5) / k,
+                );
+                let inside = unseam_geom::point_in_polygon(p, &poly);
+                let d = if inside { 0.0 } else { dist_to_polyline(p, &poly) };
+                let a = png.at(x as f64, y as f64).expect("in image")[3];
+                if inside || d < ALLOWANCE_MM - margin_mm {
+                    assert_eq!(
+                        a, 255,
+                        "{}: pixel ({x}, {y}) inside the cut line has alpha {a}",
+                        piece.name
+                    );
+                    checked += 1;
+                    if !inside && d > margin_mm {
+                        band.push(png.at(x as f64, y as f64).expect("in image"));
+                    }
+                } else if d > ALLOWANCE_MM + margin_mm {
+                    assert_eq!(
+                        a, 0,
+                        "{}: pixel ({x}, {y}) outside the cut line has alpha {a}",
+                        piece.name
+                    );
+                }
+            }
+        }
+        assert!(checked > 1000, "{}: only {checked} pixels checked", piece.name);
+        let mean = |c: usize| band.iter().map(|p| p[c] as f64).sum::<f64>() / band.len() as f64;
+        let spread: f64 = (0..3)
+            .map(|c| {
+                let m = mean(c);
+                (band.iter().map(|p| (p[c] as f64 - m).powi(2)).sum::<f64>() / band.len() as f64)
+                    .sqrt()
+            })
+            .sum();
+        assert!(
+            band.len() > 100 && spread > 20.0,
+            "{}: allowance band spread {spread}",
+            piece.name
+        );
+    }
+}
+
+/// Mean colour difference, over every seam, between the pixels just inside each side paired by
+/// normalised arclength.
+fn seam_mismatch(out: &Path, g: &Garment) -> f64 {
+    let pngs: Vec<Png> = g
+        .pieces
+        .iter()
+        .map(|p| read_png(&out.join("pieces").join(format!("{}.png", p.name))))
+        .collect();
+    let inside = |piece: usize, seg: usize, s: f64| {
+        let c = &g.pieces[piece].boundary[seg].curve;
+        let len = c.arclen(ARCLEN_ACCURACY_MM);
+        let t = c.param_at_arclen(s * len, ARCLEN_ACCURACY_MM);
+        let (q, d) = (c.eval(t), c.deriv(t));
+        // Counter-clockwise loop: the interior is to the left of the direction.
+        let n = unseam_geom::Vec2::new(-d.y, d.x) / d.hypot();
+        let f = Frame::of(g, piece);
+        let (x, y) = f.px(q + n * 1.0);
+        pngs[piece].at(x, y)
+    };
+    let (mut sum, mut n) = (0.0, 0);
+    for seam in &g.seams {
+        for i in 0..40 {
+            let s = 0.05 + 0.9 * i as f64 / 39.0;
+            let a = inside(seam.a.piece, seam.a.segment, s);
+            let b = inside(seam.b.piece, seam.b.segment, seam.partner_param(s));
+            if let (Some(a), Some(b)) = (a, b) {
+                sum += colour_diff(a, b);
+                n += 1;
+            }
+        }
+    }
+    assert!(n > 100, "only {n} seam pairs");
+    sum / n as f64
+}
+
+#[test]
+fn seams_match_in_the_printed_pixels_five_times_better_than_naive() {
+    let g = tshirt();
+    let six = seam_mismatch(&run_once("sixfold"), &g);
+    let naive = seam_mismatch(&run_once("naive"), &g);
+    eprintln!("mean seam colour difference: sixfold {six:.2}, naive {naive:.2}");
+    assert!(six <= naive / 5.0, "sixfold {six:.2} vs naive {naive:.2}");
+}
+
+#[test]
+fn layout_pdf_renders_at_the_fabric_width_and_pieces_do_not_overlap() {
+    let out = run_once("sixfold");
+    let pdf = std::fs::read(out.join("layout.pdf")).expect("layout.pdf");
+    let text = String::from_utf8_lossy(&pdf);
+    let mb = text.find("/MediaBox [").expect("a MediaBox");
+    let nums: Vec<f64> = text[mb + 11..]
+        .split(']')
+        .next()
+        .unwrap_or("")
+        .split_whitespace()
+        .filter_map(|t| t.parse().ok())
+        .collect();
+    let width_mm = nums[2] / 72.0 * 25.4;
+    assert!((width_mm - 1067.0).abs() < 0.1, "page width {width_mm} mm");
+    let prefix = out.join("pdfpage");
+    let o = std::process::Command::new("pdftoppm")
+        .args(["-r", "10", "-png", "-singlefile"])
+        .arg(out.join("layout.pdf"))
+        .arg(&prefix)
+        .output()
+        .expect("pdftoppm runs (install poppler-utils)");
+    assert!(o.status.success(), "pdftoppm: {}", String::from_utf8_lossy(&o.stderr));
+    let page = read_png_any(&out.join("pdfpage.png"));
+    assert!((page.0 as f64 - 1067.0 / 25.4 * 10.0).abs() <= 1.0, "rendered width {}", page.0);
+    // No overlap, and every piece on the roll: from the layout in report.json.
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("report.json")).expect("report"))
+            .expect("json");
+    let placed = report["settings"]["layout"]["placed"].as_array().expect("placements").clone();
+    assert_eq!(placed.len(), tshirt().pieces.len());
+    let r = |p: &serde_json::Value, k: &str| p[k].as_f64().expect("number");
+    for (i, a) in placed.iter().enumerate() {
+        assert!(r(a, "x_mm") >= 0.0 && r(a, "x_mm") + r(a, "width_mm") <= 1067.0 + 1e-6);
+        for b in &placed[i + 1..] {
+            let apart = r(a, "x_mm") + r(a, "width_mm") <= r(b, "x_mm") + 1e-6
+                || r(b, "x_mm") + r(b, "width_mm") <= r(a, "x_mm") + 1e-6
+                || r(a, "y_mm") + r(a, "height_mm") <= r(b, "y_mm") + 1e-6
+                || r(b, "y_mm") + r(b, "height_mm") <= r(a, "y_mm") + 1e-6;
+            assert!(apart, "{a} overlaps {b}");
+        }
+    }
+    let length = report["settings"]["layout"]["length_mm"].as_f64().expect("length");
+    assert!(length > 500.0 && length < 3000.0, "fabric length {length} mm");
+}
+
+fn read_png_any(p: &Path) -> (u32, u32) {
+    let img = image::open(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    (img.width(), img.height())
+}
+
+#[test]
+fn garment_glb_reads_back_with_positions_uvs_and_textures() {
+    let out = run_once("sixfold");
+    let (doc, buffers, images) = gltf::import(out.join("garment.glb")).expect("glb reads back");
+    let g = tshirt();
+    assert_eq!(doc.meshes().count(), g.pieces.len());
+    assert_eq!(images.len(), g.pieces.len());
+    for mesh in doc.meshes() {
+        for prim in mesh.primitives() {
+            let reader = prim.reader(|b| Some(&buffers[b.index()]));
+            let pos: Vec<[f32; 3]> = reader.read_positions().expect("positions").collect();
+            let uv: Vec<[f32; 2]> = reader.read_tex_coords(0).expect("uvs").into_f32().collect();
+            assert_eq!(pos.len(), uv.len());
+            assert!(pos.len() > 10);
+            assert!(uv.iter().all(|t| (0.0..=1.0).contains(&t[0]) && (0.0..=1.0).contains(&t[1])));
+            let tex = prim.material().pbr_metallic_roughness().base_color_texture();
+            assert!(tex.is_some(), "{:?} has no texture", mesh.name());
+        }
+    }
+    assert!(images.iter().all(|i| i.width > 16 && i.height > 16));
+    let obj = std::fs::read_to_string(out.join("garment.obj")).expect("obj");
+    assert!(obj.contains("mtllib garment.mtl") && obj.contains("\nvt ") && obj.contains("\nf "));
+}
+
+#[test]
+fn every_output_file_is_written_and_the_job_file_repeats_the_run() {
+    let out = run_once("sixfold");
+    for f in [
+        "layout.png",
+        "layout.pdf",
+        "garment.obj",
+        "garment.mtl",
+        "garment.glb",
+        "preview.png",
+        "parameterization.json",
+        "garment.unseam.json",
+        "report.json",
+        "report.html",
+        "job.toml",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("report.json")).expect("report"))
+            .expect("json");
+    let stages: Vec<&str> = report["timings_s"]
+        .as_array()
+        .expect("timings")
+        .iter()
+        .filter_map(|t| t[0].as_str())
+        .collect();
+    assert!(stages.contains(&"pieces") && stages.contains(&"method"), "{stages:?}");
+    // The job file repeats the run exactly: same parameterization.
+    let again = temp_dir("run-again");
+    let o = unseam([
+        "run".as_ref(),
+        "--job".as_ref(),
+        out.join("job.toml").as_os_str(),
+        "-q".as_ref(),
+        "-o".as_ref(),
+        again.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read(out.join("parameterization.json")).expect("first"),
+        std::fs::read(again.join("parameterization.json")).expect("second")
+    );
+    assert_eq!(
+        std::fs::read(out.join("pieces/left_ftorso.png")).expect("first"),
+        std::fs::read(again.join("pieces/left_ftorso.png")).expect("second")
+    );
+}
+
+#[test]
+fn run_refuses_unknown_methods_and_a_too_narrow_fabric_clearly() {
+    let out = temp_dir("run-bad");
+    let o = unseam([
+        "run".as_ref(),
+        data("garmentcode/tshirt.json").as_os_str(),
+        "--pattern".as_ref(),
+        "builtin:p6m".as_ref(),
+        "--method".as_ref(),
+        "magic".as_ref(),
+        "-o".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown method 'magic'"), "{}", stderr(&o));
+    let o = unseam([
+        "run".as_ref(),
+        data("garmentcode/tshirt.json").as_os_str(),
+        "--pattern".as_ref(),
+        "builtin:p6m".as_ref(),
+        "--method".as_ref(),
+        "naive".as_ref(),
+        "--fabric-width-mm".as_ref(),
+        "200".as_ref(),
+        "-o".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--fabric-width-mm"), "{}", stderr(&o));
+    assert!(!out.join("layout.pdf").exists(), "nothing is written when the layout fails");
+}
+
+#[test]
+fn demo_writes_the_files_and_says_what_to_open() {
+    let out = temp_dir("demo");
+    let o = unseam(["demo".as_ref(), "-q".as_ref(), "-o".as_ref(), out.as_os_str()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("report.html"), "{}", stdout(&o));
+    assert!(out.join("preview.png").is_file() && out.join("layout.pdf").is_file());
+}

@@ -39,16 +39,20 @@ fn bench(c: &mut Criterion) {
         let px: u64 =
             pieces.iter().map(|p| p.frame.width_px as u64 * p.frame.height_px as u64).sum();
         grp.throughput(Throughput::Elements(px));
-        grp.bench_function(format!("{dpi} dpi ({:.1} Mpx)", px as f64 / 1e6), |b| {
-            b.iter(|| {
-                for (p, m) in pieces.iter().zip(&marks) {
-                    let _ = rasterize_piece(p, &tile, Some(m), |_, _, bytes| {
-                        std::hint::black_box(bytes);
-                        Ok(())
-                    });
-                }
-            })
-        });
+        for with_marks in [true, false] {
+            let label = if with_marks { "marks" } else { "print only" };
+            grp.bench_function(format!("{dpi} dpi, {label} ({:.1} Mpx)", px as f64 / 1e6), |b| {
+                b.iter(|| {
+                    for (p, m) in pieces.iter().zip(&marks) {
+                        let m = with_marks.then_some(m);
+                        let _ = rasterize_piece(p, &tile, m, |_, _, bytes| {
+                            std::hint::black_box(bytes);
+                            Ok(())
+                        });
+                    }
+                })
+            });
+        }
     }
     grp.finish();
 }

@@ -3,9 +3,11 @@
 //! The cut line is the stitch line offset outward by the allowance a with *rounded* corners: a
 //! pixel belongs to the cut piece when its centre lies inside the mesh or within distance a of its
 //! boundary (the Minkowski sum of the piece with a disc of radius a). A pixel outside the mesh
-//! takes the affine map (pattern point as a function of position) of the triangle on the nearest
-//! boundary edge, extended outward — so the print runs on smoothly with the same scale and
-//! direction as just inside: no white margin, no mirrored or smeared band.
+//! takes an affine map (pattern point as a function of position) of the nearest boundary edge,
+//! extended outward: it reproduces the edge's own pattern points along the edge and continues
+//! across it conformally (see [`edge_map`]) — so the print runs on with the scale and direction
+//! it has along the stitch line: no white margin, no mirrored or smeared band, even where the
+//! boundary triangle is a sliver.
 //!
 //! Where the nearest boundary point is a convex corner vertex v (the region of the rounded corner),
 //! the two edges' maps are blended by the angle of p − v between their outward normals, so the
@@ -40,8 +42,28 @@ pub struct BoundaryEdge {
     pub prev: u32,
     /// Outward unit normal, pixel coordinates.
     pub normal: Vec2,
-    /// Arclength along its loop at `a`, pixels (for dashing the stitch line).
+    /// Arclength along its loop at `a`, pixels.
     pub s_px: f64,
+    /// The conformal extension of the boundary values outward (see [`edge_map`]).
+    pub map: UvMap,
+}
+
+/// The map used outside edge a→b: along the edge it interpolates the edge's two pattern points
+/// exactly (so it meets the mesh on the stitch line); across the edge its derivative is the
+/// along-edge derivative turned by 90° (conformal), with the orientation `sign` of the
+/// triangle's map. Taking the triangle's own derivative across the edge instead would be exact
+/// for a well-shaped triangle but turns a sliver's steep gradient into a smeared band.
+pub fn edge_map(a: Point, b: Point, ua: Point, ub: Point, outward: Vec2, sign: f64) -> UvMap {
+    let d = b - a;
+    let len = d.hypot();
+    let t = d / len;
+    let lt = (ub - ua) / len;
+    // Handedness of (t, n) in pixel coordinates; R90 turns a vector counter-clockwise.
+    let h = t.cross(outward).signum();
+    let ln = Vec2::new(-lt.y, lt.x) * (sign * h);
+    let dx = lt * t.x + ln * outward.x;
+    let dy = lt * t.y + ln * outward.y;
+    UvMap { origin: ua - dx * a.x - dy * a.y, dx, dy }
 }
 
 /// Result of a nearest-boundary query.
@@ -77,26 +99,40 @@ impl BoundaryEdges {
         piece: &PieceParam,
         px: &[Point],
         tri_of_mesh: &[u32],
+        triangles: &[RasterTriangle],
         reach_px: f64,
         frame: &PieceFrame,
     ) -> BoundaryEdges {
+        // Vertices at the same position are one vertex (methods that map triangles onto their
+        // own tiles duplicate vertices; their shared edges are still interior).
+        let mut canon: HashMap<(u64, u64), u32> = HashMap::with_capacity(px.len());
+        let id: Vec<u32> = px
+            .iter()
+            .enumerate()
+            .map(|(i, p)| *canon.entry((p.x.to_bits(), p.y.to_bits())).or_insert(i as u32))
+            .collect();
+        // Orientation of the piece's map (pattern area over pixel area), for degenerate triangles.
+        let piece_sign = triangles.iter().map(|t| t.map.dx.cross(t.map.dy)).sum::<f64>().signum();
         // An edge is on the boundary when exactly one triangle uses it (in either direction).
         let key = |a: u32, b: u32| if a < b { (a, b) } else { (b, a) };
         let mut uses: HashMap<(u32, u32), u32> = HashMap::with_capacity(piece.triangles.len() * 2);
         for tri in &piece.triangles {
+            let tri = tri.map(|i| id[i as usize]);
             for k in 0..3 {
                 *uses.entry(key(tri[k], tri[(k + 1) % 3])).or_insert(0) += 1;
             }
         }
         let mut edges = Vec::new();
         let mut ends = Vec::new();
-        for (t, tri) in piece.triangles.iter().enumerate() {
+        for (t, raw) in piece.triangles.iter().enumerate() {
+            let tri = raw.map(|i| id[i as usize]);
             for k in 0..3 {
                 let (i, j, o) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
                 if uses.get(&key(i, j)) != Some(&1) {
                     continue;
                 }
                 let (a, b, c) = (px[i as usize], px[j as usize], px[o as usize]);
+                let (ua, ub) = (piece.uv[t][k], piece.uv[t][(k + 1) % 3]);
                 let d = b - a;
                 let len = d.hypot();
                 if len == 0.0 {
@@ -107,6 +143,10 @@ impl BoundaryEdges {
                 if n.dot(c - a) > 0.0 {
                     n = -n;
                 }
+                let sign = triangles
+                    .get(tri_of_mesh[t] as usize)
+                    .map_or(piece_sign, |tr| tr.map.dx.cross(tr.map.dy).signum());
+                let map = edge_map(a, b, ua, ub, n, if sign == 0.0 { 1.0 } else { sign });
                 // Orient a→b with the interior on the left in mm: the mesh triangles are CCW in
                 // mm, so a triangle's own edge order already does this.
                 edges.push(BoundaryEdge {
@@ -117,6 +157,7 @@ impl BoundaryEdges {
                     prev: NONE,
                     normal: n,
                     s_px: 0.0,
+                    map,
                 });
                 ends.push((i, j));
             }
@@ -225,22 +266,19 @@ impl BoundaryEdges {
     }
 
     /// The extended map at `p` whose nearest boundary point is `n`.
-    pub fn extension(&self, p: Point, n: Nearest, triangles: &[RasterTriangle]) -> Option<UvMap> {
+    pub fn extension(&self, p: Point, n: Nearest) -> UvMap {
         let e = &self.edges[n.edge as usize];
-        let map_of = |k: u32| {
-            let t = self.edges.get(k as usize)?.triangle;
-            triangles.get(t as usize).map(|tr| tr.map)
-        };
-        let own = map_of(n.edge)?;
+        let map_of = |k: u32| self.edges.get(k as usize).map(|e| e.map);
+        let own = e.map;
         let (e_in, e_out, v) = if n.t <= 0.0 {
             (e.prev, n.edge, e.a)
         } else if n.t >= 1.0 {
             (n.edge, e.next, e.b)
         } else {
-            return Some(own);
+            return own;
         };
         let (Some(m_in), Some(m_out)) = (map_of(e_in), map_of(e_out)) else {
-            return Some(own);
+            return own;
         };
         let n_in = self.edges[e_in as usize].normal;
         let n_out = self.edges[e_out as usize].normal;
@@ -248,14 +286,14 @@ impl BoundaryEdges {
         let d = p - v;
         let total = n_in.cross(n_out).atan2(n_in.dot(n_out));
         if total.abs() < 1e-9 || d.hypot2() == 0.0 {
-            return Some(own);
+            return own;
         }
         let w = (n_in.cross(d).atan2(n_in.dot(d)) / total).clamp(0.0, 1.0);
         let (u_in, u_out) = (m_in.at(v), m_out.at(v));
         let scale = 1.0 + u_in.to_vec2().hypot();
         if (u_in - u_out).hypot() > 1e-6 * scale {
-            return Some(if w < 0.5 { m_in } else { m_out });
+            return if w < 0.5 { m_in } else { m_out };
         }
-        Some(m_in.lerp(&m_out, w))
+        m_in.lerp(&m_out, w)
     }
 }

@@ -17,6 +17,7 @@ mod frame;
 mod glb;
 mod layout;
 mod marks;
+pub mod mesh_figure;
 mod names;
 mod obj;
 mod overview;
@@ -42,4 +43,4 @@ pub use prepared::{
     MAX_SIDE_PX, PreparedPiece, RasterOptions, RasterTriangle, UvMap, prepare_piece,
 };
 pub use print::{PdfImage, PrintedPiece, render_print};
-pub use rasterize::{RasterStats, rasterize_piece, rasterize_to_rgba};
+pub use rasterize::{RasterStats, coverage_counts, rasterize_piece, rasterize_to_rgba};

@@ -2,8 +2,7 @@
 //! the ends of every seam segment, the piece name and a 10 cm scale bar (to check the print's
 //! physical size with a ruler). `--marks none` switches it off.
 //!
-//! The stitch line is drawn along the mesh boundary (the polyline the print was mapped on; its
-//! chord error against the exact curves is below the mesher's tolerance). The cut line is drawn by
+//! The stitch line is drawn along the exact boundary curves of the garment piece. The cut line is drawn by
 //! the rasterizer itself, as the outermost band of the allowance, so it is exactly where alpha
 //! ends. Everything else is vector paths in pixel coordinates, stroked once here and filled per
 //! band with tiny-skia; afterwards alpha is restored to the cut piece's, so marks never leak past
@@ -81,15 +80,24 @@ impl PieceMarks {
         let f = prepared.frame;
         let mut fills = Vec::new();
         let px_w = |mm: f64| (mm * k).max(1.0) as f32;
-        // Stitch line: dashed 4 mm on, 2 mm off.
+        // Stitch line: the exact boundary curves (an affine image of a cubic is the cubic of the
+        // images), dashed 4 mm on, 2 mm off.
         let mut pb = PathBuilder::new();
-        for lp in &prepared.boundary.loops {
-            for (n, &e) in lp.iter().enumerate() {
-                let edge = &prepared.boundary.edges[e as usize];
-                if n == 0 {
-                    pb.move_to(edge.a.x as f32, edge.a.y as f32);
+        if let Some(p) = garment.pieces.get(piece) {
+            for (s, seg) in p.boundary.iter().enumerate() {
+                let c = seg.curve.to_cubic();
+                let [p0, p1, p2, p3] = [c.p0, c.p1, c.p2, c.p3].map(|q| f.to_px(q));
+                if s == 0 {
+                    pb.move_to(p0.x as f32, p0.y as f32);
                 }
-                pb.line_to(edge.b.x as f32, edge.b.y as f32);
+                pb.cubic_to(
+                    p1.x as f32,
+                    p1.y as f32,
+                    p2.x as f32,
+                    p2.y as f32,
+                    p3.x as f32,
+                    p3.y as f32,
+                );
             }
             pb.close();
         }

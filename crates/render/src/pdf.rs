@@ -1,10 +1,11 @@
 //! `layout.pdf`: one page as wide as the fabric roll (in points, 72 per inch) and as long as the
 //! layout, each piece placed as an image at its exact physical size, with its alpha as a soft
 //! mask so the roll shows white outside the cut lines. Image samples are the print-resolution
-//! rows, deflate-compressed (FlateDecode), so the PDF is a file a fabric printer can take.
+//! rows, PNG-predicted and deflate-compressed (FlateDecode), so the PDF is a file a fabric printer can take.
 
 use crate::layout::Layout;
 use crate::print::PdfImage;
+use pdf_writer::types::Predictor;
 use pdf_writer::{Content, Filter, Finish, Name, Pdf, Rect, Ref};
 
 /// Points per millimetre.
@@ -47,6 +48,7 @@ pub fn layout_pdf(layout: &Layout, images: &[&PdfImage]) -> Vec<u8> {
         x.height(hpx);
         x.color_space().device_rgb();
         x.bits_per_component(8);
+        x.decode_parms().predictor(Predictor::PngUp).colors(3).bits_per_component(8).columns(wpx);
         x.s_mask(mask);
         x.finish();
         let mut m = pdf.image_xobject(mask, &img.alpha_zlib);
@@ -55,6 +57,7 @@ pub fn layout_pdf(layout: &Layout, images: &[&PdfImage]) -> Vec<u8> {
         m.height(hpx);
         m.color_space().device_gray();
         m.bits_per_component(8);
+        m.decode_parms().predictor(Predictor::PngUp).colors(1).bits_per_component(8).columns(wpx);
         m.finish();
         // The image's physical size is its pixel count over the DPI, which is the placed box
         // (the box was made from this frame); PDF's y axis runs up from the page bottom.

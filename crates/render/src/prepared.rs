@@ -169,7 +169,7 @@ pub fn prepare_piece(
         }
     }
     let allowance_px = options.allowance_mm * frame.px_per_mm;
-    let boundary = BoundaryEdges::new(piece, &px, &tri_of_mesh, allowance_px, &frame);
+    let boundary = BoundaryEdges::new(piece, &px, &tri_of_mesh, &triangles, allowance_px, &frame);
     let band_rows = options.band_rows;
     let n_bands = frame.height_px.div_ceil(band_rows) as usize;
     let mut bins = vec![Vec::new(); n_bands];

@@ -17,9 +17,9 @@ use unseam_wallpaper::Tile;
 pub struct PdfImage {
     /// Pixel grid (physical size = pixels / px_per_mm).
     pub frame: PieceFrame,
-    /// zlib stream of the RGB8 samples, rows from the top.
+    /// zlib stream of the RGB8 samples, rows from the top, each row PNG-predicted (Up).
     pub rgb_zlib: Vec<u8>,
-    /// zlib stream of the alpha samples.
+    /// zlib stream of the alpha samples, PNG-predicted (Up) likewise.
     pub alpha_zlib: Vec<u8>,
 }
 
@@ -60,16 +60,28 @@ pub fn render_print(
     } else {
         None
     };
-    let mut rgb = Vec::new();
-    let mut alpha = Vec::new();
+    let w = f.width_px as usize;
+    let (mut rgb, mut alpha) = (Vec::new(), Vec::new());
+    let (mut prev_rgb, mut prev_alpha) = (vec![0u8; 3 * w], vec![0u8; w]);
     let stats = rasterize_piece(piece, tile, marks, |_, _, bytes| {
         rows.write_rows(bytes)?;
         if let (Some(cz), Some(az)) = (rgb_z.as_mut(), alpha_z.as_mut()) {
             rgb.clear();
             alpha.clear();
-            for px in bytes.chunks_exact(4) {
-                rgb.extend_from_slice(&px[..3]);
-                alpha.push(px[3]);
+            // PNG "Up" prediction per row (tag byte 2, then the difference to the row above):
+            // print rows are strongly correlated vertically, and deflate alone compresses raw
+            // samples poorly.
+            for row in bytes.chunks_exact(4 * w) {
+                rgb.push(2);
+                alpha.push(2);
+                for (i, px) in row.chunks_exact(4).enumerate() {
+                    for c in 0..3 {
+                        rgb.push(px[c].wrapping_sub(prev_rgb[3 * i + c]));
+                        prev_rgb[3 * i + c] = px[c];
+                    }
+                    alpha.push(px[3].wrapping_sub(prev_alpha[i]));
+                    prev_alpha[i] = px[3];
+                }
             }
             cz.write_data(&rgb).map_err(io(name))?;
             az.write_data(&alpha).map_err(io(name))?;

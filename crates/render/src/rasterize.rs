@@ -20,7 +20,7 @@
 
 use crate::error::RenderError;
 use crate::marks::PieceMarks;
-use crate::prepared::PreparedPiece;
+use crate::prepared::{PreparedPiece, RasterTriangle};
 use kurbo::Point;
 use rayon::prelude::*;
 use unseam_geom::{Orientation, orient2d};
@@ -71,6 +71,93 @@ fn covers(a: Point, b: Point, p: Point) -> bool {
     }
 }
 
+/// Call `cover(k)` for every pixel of rows `y0 .. y0 + h` (`w` wide; k = index within the band)
+/// whose centre triangle `tri` covers under the fill rule.
+fn for_each_covered(
+    tri: &RasterTriangle,
+    w: usize,
+    y0: u32,
+    h: usize,
+    mut cover: impl FnMut(usize),
+) {
+    let [c0, c1, c2] = tri.corners;
+    let x_lo = c0.x.min(c1.x).min(c2.x);
+    let x_hi = c0.x.max(c1.x).max(c2.x);
+    let y_lo = c0.y.min(c1.y).min(c2.y);
+    let y_hi = c0.y.max(c1.y).max(c2.y);
+    let i0 = (x_lo - 0.5).ceil().max(0.0) as usize;
+    let i1 = ((x_hi - 0.5).floor() as i64).min(w as i64 - 1);
+    let j0 = ((y_lo - 0.5).ceil() as i64).max(y0 as i64);
+    let j1 = ((y_hi - 0.5).floor() as i64).min(y0 as i64 + h as i64 - 1);
+    if i1 < i0 as i64 || j1 < j0 {
+        return;
+    }
+    let edges = [(c0, c1), (c1, c2), (c2, c0)];
+    for j in j0..=j1 {
+        let row = (j as usize - y0 as usize) * w;
+        let py = j as f64 + 0.5;
+        let exact = |i: usize| {
+            let p = Point::new(i as f64 + 0.5, py);
+            covers(c0, c1, p) && covers(c1, c2, p) && covers(c2, c0, p)
+        };
+        // The row's span: each edge bounds x on one side where the row crosses its line.
+        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        let mut tie_row = false;
+        for (a, b) in edges {
+            let dy = b.y - a.y;
+            if dy == 0.0 {
+                tie_row |= py == a.y;
+                if (b.x - a.x) * (py - a.y) < 0.0 {
+                    lo = f64::INFINITY;
+                }
+                continue;
+            }
+            let x0 = a.x + (b.x - a.x) * (py - a.y) / dy;
+            if dy < 0.0 { lo = lo.max(x0) } else { hi = hi.min(x0) }
+        }
+        if tie_row {
+            for i in i0..=i1 as usize {
+                if exact(i) {
+                    cover(row + i);
+                }
+            }
+            continue;
+        }
+        if lo > hi + 2.0 {
+            continue;
+        }
+        // Centres more than a pixel inside both ends are inside by far more than any
+        // rounding of x0; the ones near the ends get the exact test.
+        let s_lo = ((lo - 0.5).ceil() as i64).max(i0 as i64);
+        let s_hi = ((hi - 0.5).floor() as i64).min(i1);
+        for i in (s_lo - 1).max(i0 as i64)..=(s_hi + 1).min(i1) {
+            let i = i as usize;
+            let near_end = (i as i64) <= s_lo + 1 || (i as i64) >= s_hi - 1;
+            if !near_end || exact(i) {
+                cover(row + i);
+            }
+        }
+    }
+}
+
+/// How many triangles cover each pixel centre of `piece` (row-major): 1 inside the mesh and 0
+/// outside when the fill rule holds. For tests of the rasterizer.
+pub fn coverage_counts(piece: &PreparedPiece) -> Vec<u8> {
+    let w = piece.frame.width_px as usize;
+    let mut counts = vec![0u8; w * piece.frame.height_px as usize];
+    for (band, bin) in piece.bins.iter().enumerate() {
+        let y0 = band as u32 * piece.band_rows;
+        let h = piece.band_rows.min(piece.frame.height_px - y0) as usize;
+        let base = y0 as usize * w;
+        for &t in bin {
+            for_each_covered(&piece.triangles[t as usize], w, y0, h, |k| {
+                counts[base + k] = counts[base + k].saturating_add(1)
+            });
+        }
+    }
+    counts
+}
+
 /// Render band `band` (rows `band·band_rows ..`) into RGBA8 straight-alpha bytes.
 fn render_band(
     piece: &PreparedPiece,
@@ -83,29 +170,7 @@ fn render_band(
     let h = piece.band_rows.min(piece.frame.height_px - y0) as usize;
     let mut ids = vec![NONE; w * h];
     for &t in &piece.bins[band] {
-        let tri = &piece.triangles[t as usize];
-        let [c0, c1, c2] = tri.corners;
-        let x_lo = c0.x.min(c1.x).min(c2.x);
-        let x_hi = c0.x.max(c1.x).max(c2.x);
-        let y_lo = c0.y.min(c1.y).min(c2.y);
-        let y_hi = c0.y.max(c1.y).max(c2.y);
-        let i0 = (x_lo - 0.5).ceil().max(0.0) as usize;
-        let i1 = ((x_hi - 0.5).floor() as i64).min(w as i64 - 1);
-        let j0 = ((y_lo - 0.5).ceil() as i64).max(y0 as i64);
-        let j1 = ((y_hi - 0.5).floor() as i64).min(y0 as i64 + h as i64 - 1);
-        if i1 < i0 as i64 || j1 < j0 {
-            continue;
-        }
-        for j in j0..=j1 {
-            let row = (j as usize - y0 as usize) * w;
-            let py = j as f64 + 0.5;
-            for i in i0..=i1 as usize {
-                let p = Point::new(i as f64 + 0.5, py);
-                if covers(c0, c1, p) && covers(c1, c2, p) && covers(c2, c0, p) {
-                    ids[row + i] = t;
-                }
-            }
-        }
+        for_each_covered(&piece.triangles[t as usize], w, y0, h, |k| ids[k] = t);
     }
     let mut rgba = vec![0u8; w * h * 4];
     let mut stats = RasterStats { pixels: (w * h) as u64, ..RasterStats::default() };
@@ -124,10 +189,8 @@ fn render_band(
                 if cut_w > 0.0 && n.dist >= piece.allowance_px - cut_w {
                     CUT_LINE
                 } else {
-                    match piece.boundary.extension(p, n, &piece.triangles) {
-                        Some(m) => tile.sample(m.at(p), m.dx, m.dy),
-                        None => CUT_LINE,
-                    }
+                    let m = piece.boundary.extension(p, n);
+                    tile.sample(m.at(p), m.dx, m.dy)
                 }
             } else {
                 continue;

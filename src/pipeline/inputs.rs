@@ -1,0 +1,72 @@
+//! The run's inputs: the garment (a file or the embedded tshirt), the group and the tile (refused
+//! when it fails its declared group's symmetry check unless `--force-symmetry`).
+
+use super::job::{BUILTIN_TSHIRT, Job};
+use anyhow::{Context, Result, bail};
+use std::path::{Path, PathBuf};
+use unseam_garment::Loaded;
+use unseam_wallpaper::{Group, GroupName, Tile, verify_tile};
+
+/// The embedded example garment (GarmentCode JSON).
+pub const TSHIRT_JSON: &str = include_str!("../../tests/data/garmentcode/tshirt.json");
+
+/// Load the job's garment.
+pub fn garment(job: &Job) -> Result<Loaded> {
+    if job.garment == BUILTIN_TSHIRT {
+        return Ok(unseam_garment::load_text(TSHIRT_JSON, "builtin:tshirt")?);
+    }
+    if job.garment.starts_with("builtin:") {
+        bail!("unknown built-in garment '{}'; the only one is {BUILTIN_TSHIRT}", job.garment);
+    }
+    Ok(unseam_garment::load_garment(Path::new(&job.garment))?)
+}
+
+/// The job's group and tile; the group defaults to the built-in motif's own.
+pub fn group_and_tile(job: &Job) -> Result<(Group, Tile, Vec<String>)> {
+    let mut warnings = Vec::new();
+    let builtin = job.pattern.trim().starts_with("builtin:");
+    let declared: Option<GroupName> = if job.group.is_empty() {
+        None
+    } else {
+        Some(job.group.parse().map_err(|e: String| anyhow::anyhow!("--group: {e}"))?)
+    };
+    let tile;
+    let group;
+    if builtin {
+        tile = Tile::builtin(&job.pattern)?;
+        let own = tile.group.context("a built-in motif without a group")?;
+        group = Group::new(declared.unwrap_or(own));
+    } else {
+        let name = declared.with_context(|| {
+            format!(
+                "--group is needed for the tile image {}: which wallpaper group is it?",
+                job.pattern
+            )
+        })?;
+        group = Group::new(name);
+        tile = Tile::from_image_path(Path::new(&job.pattern), &group)?;
+    }
+    // A built-in motif is symmetric under its own group by construction; anything else (an
+    // image, or a motif declared as another group) is checked.
+    if builtin && tile.group == Some(group.name) {
+        return Ok((group, tile, warnings));
+    }
+    match verify_tile(&tile, &group) {
+        Ok(_) => {}
+        Err(e) if job.force_symmetry => warnings.push(format!("--force-symmetry: {e}")),
+        Err(e) => bail!("{e} (--force-symmetry to use it anyway)"),
+    }
+    Ok((group, tile, warnings))
+}
+
+/// Files the run reads, to make sure no output overwrites one of them.
+pub fn input_paths(job: &Job, job_file: Option<&Path>) -> Vec<PathBuf> {
+    let mut v = Vec::new();
+    for p in [&job.garment, &job.pattern] {
+        if !p.starts_with("builtin:") {
+            v.push(PathBuf::from(p));
+        }
+    }
+    v.extend(job_file.map(Path::to_path_buf));
+    v.into_iter().filter_map(|p| std::fs::canonicalize(p).ok()).collect()
+}

@@ -1,0 +1,134 @@
+//! The settings of one `unseam run`, as a small TOML job file: every run writes the job it ran as
+//! `OUTDIR/job.toml`, and `unseam run --job job.toml` repeats it exactly.
+//!
+//! Paths in a job file are taken relative to the file's folder; the job written into OUTDIR holds
+//! absolute paths, so it can be run from anywhere. `garment = "builtin:tshirt"` names the
+//! embedded example garment.
+
+use anyhow::{Context, Result, bail};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Default print resolution, dpi.
+pub const DEFAULT_DPI: f64 = 150.0;
+/// Default seam allowance, mm.
+pub const DEFAULT_ALLOWANCE_MM: f64 = 10.0;
+/// Default fabric roll width (42"), mm.
+pub const DEFAULT_FABRIC_WIDTH_MM: f64 = 1067.0;
+/// Default printed tile size, mm.
+pub const DEFAULT_TILE_MM: f64 = 60.0;
+/// The embedded example garment.
+pub const BUILTIN_TSHIRT: &str = "builtin:tshirt";
+
+fn default_dpi() -> f64 {
+    DEFAULT_DPI
+}
+fn default_allowance() -> f64 {
+    DEFAULT_ALLOWANCE_MM
+}
+fn default_fabric() -> f64 {
+    DEFAULT_FABRIC_WIDTH_MM
+}
+fn default_tile_mm() -> f64 {
+    DEFAULT_TILE_MM
+}
+fn default_method() -> String {
+    "auto".into()
+}
+fn default_marks() -> String {
+    "full".into()
+}
+
+/// Everything a run depends on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Job {
+    /// Garment file (`*.unseam.json` or GarmentCode JSON) or `builtin:tshirt`.
+    pub garment: String,
+    /// Tile image path or `builtin:NAME`.
+    pub pattern: String,
+    /// Wallpaper group of the print; empty = the built-in motif's own group.
+    #[serde(default)]
+    pub group: String,
+    /// Printed length of the first lattice vector, mm.
+    #[serde(default = "default_tile_mm")]
+    pub tile_mm: f64,
+    /// Method (`naive`, `sixfold`, `shape`, or `auto` = the best for the group).
+    #[serde(default = "default_method")]
+    pub method: String,
+    /// Print resolution, dpi.
+    #[serde(default = "default_dpi")]
+    pub dpi: f64,
+    /// Seam allowance, mm.
+    #[serde(default = "default_allowance")]
+    pub allowance_mm: f64,
+    /// Fabric roll width, mm.
+    #[serde(default = "default_fabric")]
+    pub fabric_width_mm: f64,
+    /// `full` or `none`.
+    #[serde(default = "default_marks")]
+    pub marks: String,
+    /// Accept a tile that fails its declared group's symmetry check.
+    #[serde(default)]
+    pub force_symmetry: bool,
+}
+
+impl Job {
+    /// Read a job file; relative paths become relative to its folder.
+    pub fn read(path: &Path) -> Result<Job> {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read job file {}", path.display()))?;
+        let mut job: Job = toml::from_str(&text)
+            .with_context(|| format!("{}: not a valid job file", path.display()))?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        job.garment = resolve(dir, &job.garment);
+        job.pattern = resolve(dir, &job.pattern);
+        Ok(job)
+    }
+
+    /// The TOML text (with absolute paths, see [`Job::absolute`]).
+    pub fn to_toml(&self) -> Result<String> {
+        Ok(format!(
+            "# unseam job: repeat with `unseam run --job job.toml -o DIR`\n{}",
+            toml::to_string(self).context("cannot write the job as TOML")?
+        ))
+    }
+
+    /// The same job with file paths made absolute.
+    pub fn absolute(&self) -> Job {
+        let cwd = std::env::current_dir().unwrap_or_default();
+        let mut j = self.clone();
+        j.garment = resolve(&cwd, &j.garment);
+        j.pattern = resolve(&cwd, &j.pattern);
+        j
+    }
+
+    /// Check the numbers before any work.
+    pub fn check(&self) -> Result<()> {
+        let positive = |v: f64, what: &str| -> Result<()> {
+            if !(v.is_finite() && v > 0.0) {
+                bail!("{what} must be a positive number, got {v}");
+            }
+            Ok(())
+        };
+        positive(self.tile_mm, "--tile-mm")?;
+        positive(self.dpi, "--dpi")?;
+        positive(self.fabric_width_mm, "--fabric-width-mm")?;
+        if self.dpi > 1200.0 {
+            bail!("--dpi {} is above 1200; fabric printers take 150–300", self.dpi);
+        }
+        if !(self.allowance_mm.is_finite() && (0.0..=100.0).contains(&self.allowance_mm)) {
+            bail!("--allowance-mm must be in 0..=100 mm, got {}", self.allowance_mm);
+        }
+        Ok(())
+    }
+}
+
+/// `p` relative to `dir` unless absolute or `builtin:…`.
+fn resolve(dir: &Path, p: &str) -> String {
+    if p.starts_with("builtin:") || p.is_empty() {
+        return p.to_string();
+    }
+    let pb = PathBuf::from(p);
+    if pb.is_absolute() { p.to_string() } else { dir.join(pb).to_string_lossy().into_owned() }
+}

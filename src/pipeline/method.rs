@@ -1,0 +1,44 @@
+//! Method dispatch: the one place that maps a method name to the code that parameterizes a
+//! garment, and picks the best method for a group.
+
+use anyhow::{Result, bail};
+use unseam_garment::Garment;
+use unseam_param::Parameterization;
+use unseam_wallpaper::{Group, GroupName};
+
+/// Methods `--method` accepts.
+pub const METHODS: [&str; 3] = ["naive", "sixfold", "shape"];
+
+/// The best available method for a group: `sixfold` for p6/p6m (exact continuity by
+/// construction), `shape` for groups with 4-fold rotations, else `naive`.
+pub fn best_method(group: GroupName) -> &'static str {
+    match group {
+        GroupName::P6 | GroupName::P6m => "sixfold",
+        GroupName::P4 | GroupName::P4m | GroupName::P4g => "shape",
+        _ => "naive",
+    }
+}
+
+/// Run method `name` (already resolved from `auto`).
+pub fn parameterize(
+    name: &str,
+    garment: &Garment,
+    group: &Group,
+    tile_mm: f64,
+) -> Result<Parameterization> {
+    match name {
+        "naive" => {
+            let mesh = unseam_mesh::mesh_garment(garment, &unseam_mesh::MeshOptions::default())?;
+            Ok(unseam_methods::naive::naive(garment, &mesh, group, tile_mm))
+        }
+        "sixfold" => {
+            let opts = unseam_methods::sixfold::SixfoldOptions::default();
+            Ok(unseam_methods::sixfold::sixfold(garment, group, tile_mm, &opts)?.parameterization)
+        }
+        "shape" => {
+            let opts = unseam_methods::shape::ShapeOptions::default();
+            Ok(unseam_methods::shape::shape(garment, group, tile_mm, &opts)?.parameterization)
+        }
+        other => bail!("unknown method '{other}'; expected one of: auto, {}", METHODS.join(", ")),
+    }
+}

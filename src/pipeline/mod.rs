@@ -1,0 +1,91 @@
+//! The pipeline of `unseam run`: load the garment → load and check the tile → run the method →
+//! the Parameterization → render (pieces, layout, meshes, preview) + metrics → write every file
+//! atomically into OUTDIR → a short human summary. Each stage is timed into `report.json`.
+
+pub mod inputs;
+pub mod job;
+pub mod method;
+pub mod outputs;
+pub mod progress;
+
+use anyhow::{Result, bail};
+use job::Job;
+use std::path::{Path, PathBuf};
+
+/// What a run produced, for the summary.
+pub struct Summary {
+    /// Output folder.
+    pub out_dir: PathBuf,
+    /// Method that ran.
+    pub method: String,
+    /// Garment name.
+    pub garment: String,
+    /// Pieces rendered.
+    pub pieces: usize,
+    /// Fabric length used, mm.
+    pub fabric_length_mm: f64,
+    /// Fabric width, mm.
+    pub fabric_width_mm: f64,
+    /// Files written (relative to OUTDIR).
+    pub files: Vec<PathBuf>,
+    /// One-line metrics headline.
+    pub metrics_line: String,
+    /// Warnings (garment, tile).
+    pub warnings: Vec<String>,
+    /// Total wall time, s.
+    pub seconds: f64,
+}
+
+/// Run `job` into `out_dir`. `job_file` is the job file read, if any (never overwritten).
+pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> Result<Summary> {
+    let t0 = std::time::Instant::now();
+    job.check()?;
+    let marks: unseam_render::Marks = job.marks.parse().map_err(|e: String| anyhow::anyhow!(e))?;
+    let mut stages = progress::Stages::new(quiet);
+    let s = stages.start("garment", 0);
+    let loaded = inputs::garment(job)?;
+    stages.finish(s);
+    let s = stages.start("tile", 0);
+    let (group, tile, tile_warnings) = inputs::group_and_tile(job)?;
+    stages.finish(s);
+    let method_name = if job.method == "auto" {
+        method::best_method(group.name).to_string()
+    } else if method::METHODS.contains(&job.method.as_str()) {
+        job.method.clone()
+    } else {
+        bail!(
+            "unknown method '{}'; expected one of: auto, {}",
+            job.method,
+            method::METHODS.join(", ")
+        );
+    };
+    let s = stages.start("method", 0);
+    let param = method::parameterize(&method_name, &loaded.garment, &group, job.tile_mm)?;
+    stages.finish(s);
+    let mut warnings: Vec<String> = loaded.warnings.iter().map(|w| w.to_string()).collect();
+    warnings.extend(tile_warnings);
+    let ctx = outputs::Context {
+        job,
+        garment: &loaded.garment,
+        param: &param,
+        group: &group,
+        tile: &tile,
+        marks,
+        out_dir,
+        inputs: inputs::input_paths(job, job_file),
+        warnings,
+    };
+    let written = outputs::write_all(&ctx, &mut stages)?;
+    Ok(Summary {
+        out_dir: out_dir.to_path_buf(),
+        method: method_name,
+        garment: loaded.garment.name.clone(),
+        pieces: loaded.garment.pieces.len(),
+        fabric_length_mm: written.layout.length_mm,
+        fabric_width_mm: written.layout.fabric_width_mm,
+        files: written.files,
+        metrics_line: written.metrics_line,
+        warnings: ctx.warnings,
+        seconds: t0.elapsed().as_secs_f64(),
+    })
+}
