@@ -35,6 +35,47 @@ impl fmt::Display for At {
     }
 }
 
+/// Which list a seam came from: native `seams` or GarmentCode `stitches`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SeamList {
+    /// A native file's `seams`.
+    Seams,
+    /// A GarmentCode file's `stitches`.
+    Stitches,
+}
+
+/// A seam by its place in the source file, printed `seams[3]` or `stitches[3]` (a small copyable
+/// value, so that [`GarmentError`] stays small).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SeamLabel {
+    /// The list.
+    pub list: SeamList,
+    /// 0-based index in it.
+    pub index: usize,
+}
+
+impl SeamLabel {
+    /// `seams[index]`.
+    pub fn seams(index: usize) -> Self {
+        SeamLabel { list: SeamList::Seams, index }
+    }
+
+    /// `stitches[index]`.
+    pub fn stitches(index: usize) -> Self {
+        SeamLabel { list: SeamList::Stitches, index }
+    }
+}
+
+impl fmt::Display for SeamLabel {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let list = match self.list {
+            SeamList::Seams => "seams",
+            SeamList::Stitches => "stitches",
+        };
+        write!(f, "{list}[{}]", self.index)
+    }
+}
+
 /// Why a garment could not be loaded. `file` is the source name given to the loader (a path
 /// for files); every variant names the piece / segment / seam involved.
 #[derive(Debug, thiserror::Error)]
@@ -93,7 +134,7 @@ pub enum GarmentError {
         /// Source name.
         file: String,
         /// Which stitch (`stitches[3]`).
-        seam: String,
+        seam: SeamLabel,
         /// What is wrong and what to do.
         problem: String,
     },
@@ -204,9 +245,12 @@ pub enum GarmentError {
     },
     /// Consecutive segments do not meet.
     #[error(
-        "{file}: piece '{piece}', segment '{segment}': the loop is open — segment ends at {end} \
-         but the next ('{next}') starts at {next_start} (gap {gap} mm); make each segment's \"to\" \
-         the next one's start"
+        "{file}: piece '{piece}', segment '{segment}': the loop is open — segment ends at {} \
+         but the next ('{next}') starts at {} (gap {} mm); make each segment's \"to\" the next \
+         one's start",
+        .ends[0],
+        .ends[1],
+        Mm((.ends[0].0 - .ends[1].0).hypot())
     )]
     OpenLoop {
         /// Source name.
@@ -215,14 +259,10 @@ pub enum GarmentError {
         piece: String,
         /// The segment whose end does not meet.
         segment: String,
-        /// Its end.
-        end: At,
         /// The next segment.
         next: String,
-        /// The next segment's start.
-        next_start: At,
-        /// Distance (mm).
-        gap: Mm,
+        /// The segment's end and the next segment's start (boxed to keep the error small).
+        ends: Box<[At; 2]>,
     },
     /// Native format: the last `to` is not the piece's `start`.
     #[error(
@@ -290,7 +330,7 @@ pub enum GarmentError {
         /// Source name.
         file: String,
         /// Which seam (`seams[3]`, `stitches[3]`).
-        seam: String,
+        seam: SeamLabel,
         /// What was written.
         text: String,
     },
@@ -300,7 +340,7 @@ pub enum GarmentError {
         /// Source name.
         file: String,
         /// Which seam.
-        seam: String,
+        seam: SeamLabel,
         /// The missing piece.
         piece: String,
         /// The pieces there are.
@@ -312,7 +352,7 @@ pub enum GarmentError {
         /// Source name.
         file: String,
         /// Which seam.
-        seam: String,
+        seam: SeamLabel,
         /// Piece.
         piece: String,
         /// The missing segment.
@@ -333,9 +373,9 @@ pub enum GarmentError {
         /// Segment.
         segment: String,
         /// The first seam.
-        first: String,
+        first: SeamLabel,
         /// The second seam.
-        second: String,
+        second: SeamLabel,
     },
     /// A seam whose two sides are the same segment.
     #[error(
@@ -346,7 +386,7 @@ pub enum GarmentError {
         /// Source name.
         file: String,
         /// Which seam.
-        seam: String,
+        seam: SeamLabel,
         /// Piece.
         piece: String,
         /// Segment.

@@ -12,10 +12,6 @@
 //!
 //! Entry point: [`load_garment`] (format detected by content) → [`Loaded`] `{ garment, warnings }`.
 
-// `GarmentError` names file, piece, segment and the points involved, so it is larger than
-// clippy's 128-byte default; it is returned at most once per load, never in a loop.
-#![allow(clippy::result_large_err)]
-
 mod crossing;
 mod error;
 mod garment;
@@ -30,7 +26,7 @@ mod segment;
 mod validate;
 
 pub use crossing::{Crossing, FLATTEN_TOLERANCE_MM, find_crossing};
-pub use error::{At, GarmentError, Mm, Warning};
+pub use error::{At, GarmentError, Mm, SeamLabel, SeamList, Warning};
 pub use garment::Garment;
 pub use garmentcode::{ARC_TOLERANCE_MM, CircleArc, EdgeShape, import_garmentcode};
 pub use load::{Format, Loaded, detect_format, load_garment, load_text};

@@ -12,7 +12,7 @@
 //! lines and everything else as cubics, one segment per line, numbers in serde_json's shortest
 //! round-trip form. So `read_native(write_native(g)) == g` bit for bit for a loaded garment.
 
-use crate::error::{At, GarmentError, Mm};
+use crate::error::{At, GarmentError, Mm, SeamLabel};
 use crate::load::{Loaded, finish};
 use crate::names::{quoted_list, segment_list};
 use crate::{Curve, Garment, Piece, Placement, Seam, Segment, SegmentRef};
@@ -150,9 +150,9 @@ fn parse_native(text: &str, file: &str) -> Result<Garment, GarmentError> {
     }
     let mut garment = Garment { name: json.name, pieces, seams: Vec::new() };
     for (k, sj) in json.seams.iter().enumerate() {
-        let label = format!("seams[{k}]");
-        let a = resolve(&garment, &sj.a, file, &label)?;
-        let b = resolve(&garment, &sj.b, file, &label)?;
+        let label = SeamLabel::seams(k);
+        let a = resolve(&garment, &sj.a, file, label)?;
+        let b = resolve(&garment, &sj.b, file, label)?;
         garment.seams.push(Seam { a, b, same_direction: sj.same_direction });
     }
     Ok(garment)
@@ -167,9 +167,13 @@ fn with_end(curve: Curve, end: Point) -> Curve {
 }
 
 /// Resolve `piece.segment` into a reference.
-fn resolve(g: &Garment, text: &str, file: &str, seam: &str) -> Result<SegmentRef, GarmentError> {
-    let bad =
-        || GarmentError::BadSeamRef { file: file.into(), seam: seam.into(), text: text.into() };
+fn resolve(
+    g: &Garment,
+    text: &str,
+    file: &str,
+    seam: SeamLabel,
+) -> Result<SegmentRef, GarmentError> {
+    let bad = || GarmentError::BadSeamRef { file: file.into(), seam, text: text.into() };
     let (piece_name, seg_id) = text.split_once('.').ok_or_else(bad)?;
     if piece_name.is_empty() || seg_id.is_empty() || seg_id.contains('.') {
         return Err(bad());
@@ -177,7 +181,7 @@ fn resolve(g: &Garment, text: &str, file: &str, seam: &str) -> Result<SegmentRef
     let Some(piece) = g.piece_index(piece_name) else {
         return Err(GarmentError::UnknownPiece {
             file: file.into(),
-            seam: seam.into(),
+            seam,
             piece: piece_name.into(),
             known: quoted_list(g.pieces.iter().map(|p| p.name.as_str())),
         });
@@ -185,7 +189,7 @@ fn resolve(g: &Garment, text: &str, file: &str, seam: &str) -> Result<SegmentRef
     let Some(segment) = g.pieces[piece].segment_index(seg_id) else {
         return Err(GarmentError::UnknownSegment {
             file: file.into(),
-            seam: seam.into(),
+            seam,
             piece: piece_name.into(),
             segment: seg_id.into(),
             known: segment_list(&g.pieces[piece]),

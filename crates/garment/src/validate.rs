@@ -13,7 +13,7 @@
 //! [`TINY_SEGMENT_MM`].
 
 use crate::crossing::find_crossing;
-use crate::error::{At, GarmentError, Mm, Warning};
+use crate::error::{At, GarmentError, Mm, SeamLabel, Warning};
 use crate::names::{is_valid_name, quoted_list, segment_list};
 use crate::{Curve, Garment, Seam, SegmentRef};
 use std::collections::{BTreeMap, BTreeSet};
@@ -108,10 +108,8 @@ pub fn validate_as(garment: &Garment, file: &str) -> Result<Vec<Warning>, Garmen
                     file: f(),
                     piece: pn(),
                     segment: seg.id.clone(),
-                    end: At(end),
                     next: next.id.clone(),
-                    next_start: At(start),
-                    gap: Mm((end - start).hypot()),
+                    ends: Box::new([At(end), At(start)]),
                 });
             }
         }
@@ -156,9 +154,9 @@ fn check_seams(
     let f = || file.to_string();
     let mut used: BTreeMap<SegmentRef, usize> = BTreeMap::new();
     for (k, seam) in garment.seams.iter().enumerate() {
-        let label = || format!("seams[{k}]");
+        let label = || SeamLabel::seams(k);
         for r in [seam.a, seam.b] {
-            check_ref(garment, r, file, &label())?;
+            check_ref(garment, r, file, label())?;
         }
         if seam.a == seam.b {
             return Err(GarmentError::SeamToItself {
@@ -174,7 +172,7 @@ fn check_seams(
                     file: f(),
                     piece: garment.pieces[r.piece].name.clone(),
                     segment: garment.segment(r).id.clone(),
-                    first: format!("seams[{first}]"),
+                    first: SeamLabel::seams(first),
                     second: label(),
                 });
             }
@@ -187,11 +185,16 @@ fn check_seams(
     Ok(())
 }
 
-fn check_ref(garment: &Garment, r: SegmentRef, file: &str, seam: &str) -> Result<(), GarmentError> {
+fn check_ref(
+    garment: &Garment,
+    r: SegmentRef,
+    file: &str,
+    seam: SeamLabel,
+) -> Result<(), GarmentError> {
     let Some(piece) = garment.pieces.get(r.piece) else {
         return Err(GarmentError::UnknownPiece {
             file: file.into(),
-            seam: seam.into(),
+            seam,
             piece: format!("#{}", r.piece),
             known: quoted_list(garment.pieces.iter().map(|p| p.name.as_str())),
         });
@@ -199,7 +202,7 @@ fn check_ref(garment: &Garment, r: SegmentRef, file: &str, seam: &str) -> Result
     if r.segment >= piece.boundary.len() {
         return Err(GarmentError::UnknownSegment {
             file: file.into(),
-            seam: seam.into(),
+            seam,
             piece: piece.name.clone(),
             segment: format!("#{}", r.segment),
             known: segment_list(piece),

@@ -27,7 +27,7 @@ mod schema;
 pub use arc::{ARC_TOLERANCE_MM, CircleArc};
 pub use edge::EdgeShape;
 
-use crate::error::GarmentError;
+use crate::error::{GarmentError, SeamLabel};
 use crate::load::{Loaded, finish};
 use crate::names::quoted_list;
 use crate::{Garment, Piece, Placement, Seam, Segment, SegmentRef};
@@ -95,7 +95,7 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
         if s.a == s.b {
             return Err(GarmentError::SeamToItself {
                 file: file.into(),
-                seam: format!("stitches[{k}]"),
+                seam: SeamLabel::stitches(k),
                 piece: names[s.a.0].clone(),
                 segment: format!("e{}", s.a.1),
             });
@@ -106,8 +106,8 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
                     file: file.into(),
                     piece: names[key.0].clone(),
                     segment: format!("e{}", key.1),
-                    first: format!("stitches[{first}]"),
-                    second: format!("stitches[{k}]"),
+                    first: SeamLabel::stitches(first),
+                    second: SeamLabel::stitches(k),
                 });
             }
             stitch_of.insert(key, k);
@@ -282,7 +282,7 @@ fn decode_stitch(
     shapes: &[Vec<EdgeShape>],
     file: &str,
 ) -> Result<Stitch, GarmentError> {
-    let seam = || format!("stitches[{k}]");
+    let seam = || SeamLabel::stitches(k);
     let bad =
         |problem: String| GarmentError::BadStitch { file: file.into(), seam: seam(), problem };
     if raw.len() < 2 || raw.len() > 3 {
