@@ -13,7 +13,7 @@ use crate::quality::{
     triangle_signed_area,
 };
 use crate::sampling::{
-    BoundarySamples, BoundaryVertex, edge_counts, equalise_seams, sample_with_counts,
+    BoundarySamples, BoundaryVertex, edge_counts, equalise_seams, grade, sample_with_counts,
 };
 use crate::triangulate::{LoopError, triangulate_loop};
 use kurbo::Point;
@@ -153,6 +153,7 @@ pub fn mesh_garment(g: &Garment, opts: &MeshOptions) -> Result<GarmentMesh, Mesh
             // Doubling one side of a seam doubles its partner too; a piece already meshed
             // whose counts grew must be meshed again.
             equalise_seams(g, &mut counts);
+            grade(g, &mut counts);
             for (pi, slot) in done.iter_mut().enumerate() {
                 if let Some(m) = slot {
                     if m.boundary.len() != counts[pi].iter().sum::<usize>() {

@@ -10,12 +10,22 @@
 //! inverting kurbo's arclength to a relative accuracy of 1e-12, so a sample's true normalised
 //! arclength differs from its recorded `s` by far less than 1e-9.
 //!
+//! The boundary spacing must suit the triangle size: refinement keeps every boundary edge, so a
+//! 3 mm edge next to a 10 mm one (a tiny segment at a coarse spacing) leaves skinny triangles that
+//! no Steiner point can fix. So the counts are *graded*: wherever two segments meet, their
+//! boundary edges may differ in length by at most [`MAX_EDGE_RATIO`]; the longer-edged segment
+//! gets more (still uniform) samples, the change is carried across its seam, and this repeats until
+//! nothing changes (counts only grow and are bounded, so it terminates).
+//!
 //! Output is deterministic: no hashing, no parallel reduction.
 
 use crate::error::MeshError;
 use crate::options::MeshOptions;
 use kurbo::Point;
 use unseam_garment::{Curve, Garment, SegmentRef};
+
+/// Largest ratio between the lengths of the two boundary edges meeting at a segment endpoint.
+pub const MAX_EDGE_RATIO: f64 = 1.5;
 
 /// Relative arclength accuracy of cubic sample positions.
 const RELATIVE_ARCLEN_ACCURACY: f64 = 1e-12;
@@ -93,7 +103,38 @@ pub(crate) fn edge_counts(g: &Garment, opts: &MeshOptions) -> Result<Vec<Vec<usi
         counts.push(piece_counts);
     }
     equalise_seams(g, &mut counts);
+    grade(g, &mut counts);
     Ok(counts)
+}
+
+/// Raise counts until the boundary edges meeting at every segment endpoint differ in length by at
+/// most [`MAX_EDGE_RATIO`], keeping both sides of every seam equal.
+pub(crate) fn grade(g: &Garment, counts: &mut [Vec<usize>]) {
+    let lengths: Vec<Vec<f64>> =
+        g.pieces.iter().map(|p| p.boundary.iter().map(|s| s.length()).collect()).collect();
+    loop {
+        let mut changed = false;
+        for (pi, piece_lengths) in lengths.iter().enumerate() {
+            let m = piece_lengths.len();
+            for i in 0..m {
+                let j = (i + 1) % m;
+                let (li, lj) = (piece_lengths[i], piece_lengths[j]);
+                let (ei, ej) = (li / counts[pi][i] as f64, lj / counts[pi][j] as f64);
+                // Refine whichever side has the longer edges so that it is within the ratio.
+                let (k, len, short) = if ei > ej { (i, li, ej) } else { (j, lj, ei) };
+                let need = (len / (MAX_EDGE_RATIO * short)).ceil();
+                let need = if need < u32::MAX as f64 { need as usize } else { u32::MAX as usize };
+                if need > counts[pi][k] {
+                    counts[pi][k] = need;
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+        equalise_seams(g, counts);
+    }
 }
 
 /// Give both sides of every seam the larger of their counts.
