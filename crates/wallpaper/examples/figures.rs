@@ -5,7 +5,7 @@
 //! Run: `cargo run --release -p unseam-wallpaper --example figures [OUT_DIR]` (default
 //! `docs/images` of the workspace).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use unseam_geom::{Point, Vec2};
 use unseam_wallpaper::{Group, GroupName, Tile, encode_png};
 
@@ -63,7 +63,7 @@ impl Canvas {
             }
         }
     }
-    fn save(&self, path: &PathBuf) {
+    fn save(&self, path: &Path) {
         match encode_png(&self.px, self.w as u32, self.h as u32) {
             Ok(bytes) => {
                 if let Err(e) = std::fs::write(path, bytes) {
@@ -90,7 +90,7 @@ fn tile_of(name: GroupName, size: u32) -> Tile {
     }
 }
 
-fn motifs(out: &PathBuf) {
+fn motifs(out: &Path) {
     let (cell, label, cols) = (240usize, 30usize, 6usize);
     let rows = GroupName::ALL.len().div_ceil(cols);
     let mut canvas = Canvas::new(cols * cell, rows * (cell + label), [255, 255, 255, 255]);
@@ -119,7 +119,7 @@ fn seg_dist(p: Point, a: Point, b: Point) -> f64 {
     (p - (a + ab * t)).hypot()
 }
 
-fn convention(out: &PathBuf) {
+fn convention(out: &Path) {
     let panels = [GroupName::P4, GroupName::P6];
     let (pw, margin) = (360usize, 0.3);
     let heights: Vec<usize> = panels

@@ -58,8 +58,8 @@ impl MipChain {
     #[inline]
     pub(crate) fn sample_linear(&self, u: f64, v: f64, rho: f32) -> [f32; 4] {
         // Periodic wrap once in f64, so large pattern coordinates keep their precision.
-        let u = (u - u.floor()) as f32;
-        let v = (v - v.floor()) as f32;
+        let u = wrap_unit(u);
+        let v = wrap_unit(v);
         let top = self.levels.len() - 1;
         if rho <= 1.0 {
             return bilinear(&self.levels[0], u, v);
@@ -114,20 +114,36 @@ fn fast_log2(x: f32) -> f32 {
     let bits = x.to_bits();
     let e = ((bits >> 23) & 0xff) as f32 - 127.0;
     let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000); // in [1, 2)
-    e + (-0.344_845_6 * m + 2.024_658_8) * m - 1.674_877_6
+    e + (-0.344_845_6 * m + 2.024_659) * m - 1.674_877_6
 }
 
-/// Bilinear, periodic, at tile coordinates u, v ∈ [0, 1) (v up).
-#[inline]
+/// floor without a libm call (baseline x86-64 has no rounding instruction): truncate, then
+/// step down for negative non-integers.
+#[inline(always)]
+fn floor_f64(x: f64) -> f64 {
+    let t = x as i64 as f64;
+    if t > x { t - 1.0 } else { t }
+}
+
+/// x mod 1 in [0, 1]; non-finite or astronomically large coordinates map to 0, so no index
+/// can leave the level.
+#[inline(always)]
+fn wrap_unit(x: f64) -> f32 {
+    let f = x - floor_f64(x);
+    if (0.0..=1.0).contains(&f) { f as f32 } else { 0.0 }
+}
+
+/// Bilinear, periodic, at tile coordinates u, v ∈ [0, 1] (v up).
+#[inline(always)]
 fn bilinear(l: &Level, u: f32, v: f32) -> [f32; 4] {
     let x = u * l.w as f32 - 0.5;
     let y = (1.0 - v) * l.h as f32 - 0.5;
-    let xf = x.floor();
-    let yf = y.floor();
-    let fx = x - xf;
-    let fy = y - yf;
-    let wrap = |i: f32, n: usize| -> usize {
-        let i = i as isize;
+    // x, y ≥ −0.5, so floor is truncation of (x + 1) minus 1.
+    let xi = (x + 1.0) as isize - 1;
+    let yi = (y + 1.0) as isize - 1;
+    let fx = x - xi as f32;
+    let fy = y - yi as f32;
+    let wrap = |i: isize, n: usize| -> usize {
         if i < 0 {
             n - 1
         } else if i as usize >= n {
@@ -136,8 +152,8 @@ fn bilinear(l: &Level, u: f32, v: f32) -> [f32; 4] {
             i as usize
         }
     };
-    let x0 = wrap(xf, l.w);
-    let y0 = wrap(yf, l.h);
+    let x0 = wrap(xi, l.w);
+    let y0 = wrap(yi, l.h);
     let x1 = if x0 + 1 == l.w { 0 } else { x0 + 1 };
     let y1 = if y0 + 1 == l.h { 0 } else { y0 + 1 };
     let r0 = y0 * l.w;
@@ -220,5 +236,5 @@ pub(crate) fn gaussian_level(l: &Level, sigma_px: f64) -> Level {
 /// Bilinear periodic sample of one level at tile coordinates (u, v), any real values.
 #[inline]
 pub(crate) fn bilinear_periodic(l: &Level, u: f64, v: f64) -> [f32; 4] {
-    bilinear(l, (u - u.floor()) as f32, (v - v.floor()) as f32)
+    bilinear(l, wrap_unit(u), wrap_unit(v))
 }

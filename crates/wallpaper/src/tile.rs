@@ -210,7 +210,7 @@ impl Tile {
     pub fn from_motif(group: &Group, seed: u64, size_px: u32) -> Result<Tile, TileError> {
         let repeat = group_repeat(group)?;
         let source = format!("builtin:{} (seed {seed})", group.name);
-        if size_px < 8 || size_px > MAX_SIDE_PX {
+        if !(8..=MAX_SIDE_PX).contains(&size_px) {
             return Err(TileError::Size {
                 source_name: source,
                 what: format!("size {size_px} px; give 8 to {MAX_SIDE_PX}"),

@@ -215,16 +215,16 @@ fn images_load_with_clear_errors() {
     assert_eq!((back.width, back.height), (256, 443));
     assert!(check_tile(&back, &Group::new(GroupName::P6m)).pass);
     let wrong = Tile::from_image_path(&png, &Group::new(GroupName::P4))
-        .map(|_| ())
-        .unwrap_err()
-        .to_string();
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
     assert!(wrong.contains("hex.png") && wrong.contains("256×443"), "{wrong}");
     let junk = dir.join("junk.png");
     std::fs::write(&junk, b"not an image").unwrap_or_else(|e| panic!("{e}"));
     let e = Tile::from_image_path(&junk, &Group::new(GroupName::P4))
-        .map(|_| ())
-        .unwrap_err()
-        .to_string();
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
     assert!(e.contains("junk.png"), "{e}");
     assert!(Tile::builtin("builtin:nope").is_err());
     assert_eq!(Tile::builtin("p4").map(|t| t.group).ok().flatten(), Some(GroupName::P4));
