@@ -239,11 +239,15 @@ pub fn piece(
         } else if (0..3).any(|k| spacing.contains_key(&key(t[k], t[(k + 1) % 3]))) {
             // A neighbour of patches: split it along the sampled sides, same affine map.
             let mut ids = Vec::new();
+            let mut side_of = Vec::new();
             for k in 0..3 {
                 ids.push(t[k]);
-                ids.extend(side_from(t[k], t[(k + 1) % 3]));
+                side_of.push([(k + 2) % 3, k]);
+                let samples = side_from(t[k], t[(k + 1) % 3]);
+                side_of.extend(samples.iter().map(|_| [k, k]));
+                ids.extend(samples);
             }
-            for sub in split_convex(&out_vertices, &ids) {
+            for sub in split_sampled_triangle(&out_vertices, &ids, &side_of) {
                 let xy = sub.map(|i| out_vertices[i as usize]);
                 out_triangles.push(sub);
                 out_uv.push(
@@ -283,9 +287,15 @@ pub fn piece(
     })
 }
 
-/// Triangulate a convex loop whose points all lie on a triangle's sides (Delaunay, no
-/// zero-area triangles); counter-clockwise output in the loop's indices.
-fn split_convex(vertices: &[Point], ids: &[u32]) -> Vec<[u32; 3]> {
+/// Triangulate a triangle whose sides carry extra samples (loop `ids`, `side_of[i]` the one or
+/// two sides loop vertex i lies on). Delaunay of the points; a face with all three corners on one
+/// side is a rounding sliver of zero area (the samples are collinear up to rounding) and is left
+/// out. Counter-clockwise output in the loop's indices.
+fn split_sampled_triangle(
+    vertices: &[Point],
+    ids: &[u32],
+    side_of: &[[usize; 2]],
+) -> Vec<[u32; 3]> {
     let mut dt = DelaunayTriangulation::<Point2<f64>>::new();
     let mut local = Vec::with_capacity(ids.len());
     for &i in ids {
@@ -295,13 +305,19 @@ fn split_convex(vertices: &[Point], ids: &[u32]) -> Vec<[u32; 3]> {
             Err(_) => return Vec::new(),
         }
     }
-    let mut back = vec![0u32; dt.num_vertices()];
+    let mut back = vec![usize::MAX; dt.num_vertices()];
     for (k, &h) in local.iter().enumerate() {
-        back[h] = ids[k];
+        back[h] = k;
     }
     let mut out: Vec<[u32; 3]> = dt
         .inner_faces()
         .map(|f| f.vertices().map(|v| back[v.fix().index()]))
+        .filter(|t| t.iter().all(|&k| k < ids.len()))
+        .filter(|t| {
+            let on = |s: usize| t.iter().all(|&k| side_of[k].contains(&s));
+            !(on(0) || on(1) || on(2))
+        })
+        .map(|t| t.map(|k| ids[k]))
         .filter(|t| {
             let [a, b, c] = t.map(|i| vertices[i as usize]);
             orient2d(a, b, c) == Orientation::Left

@@ -23,7 +23,9 @@ use spade::{
     AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation,
 };
 use std::collections::HashSet;
-use unseam_geom::{Orientation, Point, orient2d, polygon_signed_area, segments_cross};
+use unseam_geom::{
+    Orientation, Point, Vec2, orient2d, point_in_polygon, polygon_signed_area, segments_cross,
+};
 
 /// Fine samples strictly inside one side of a coarse triangle, from corner k to corner k + 1.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -82,7 +84,8 @@ pub fn harmonic_patch(
         }
     }
     check_simple(&loop_xy)?;
-    let (triangles, vertices) = triangulate_region(&loop_xy)?;
+    let guards = guard_points(corners, sides, &loop_xy);
+    let (triangles, vertices) = triangulate_region(&loop_xy, &guards)?;
     let uv_all = harmonic_extension(&vertices, &triangles, &loop_uv)?;
     for t in &triangles {
         let [a, b, c] = t.map(|i| uv_all[i as usize]);
@@ -126,8 +129,48 @@ fn check_simple(loop_xy: &[Point]) -> Result<(), PatchError> {
     Ok(())
 }
 
-/// Constrained Delaunay refinement of the simple loop; loop vertices keep their indices.
-fn triangulate_region(loop_xy: &[Point]) -> Result<(Vec<[u32; 3]>, Vec<Point>), PatchError> {
+/// Interior points half a sample spacing inside every side sample. A triangle with all three
+/// corners on one side would have collinear pattern points (the side maps to a straight lattice
+/// edge): degenerate, or inverted by rounding. Its circumcircle through three consecutive samples
+/// of a nearly straight side is huge and holds the guard point, so the Delaunay triangulation
+/// cannot contain it. Guards too close to another side (near acute corners) are dropped.
+fn guard_points(corners: [Point; 3], sides: &[SideSamples; 3], loop_xy: &[Point]) -> Vec<Point> {
+    let mut guards = Vec::new();
+    let n = loop_xy.len();
+    for k in 0..3 {
+        let d = corners[(k + 1) % 3] - corners[k];
+        let len = d.hypot();
+        if len == 0.0 || sides[k].points.is_empty() {
+            continue;
+        }
+        let inward = Vec2::new(-d.y, d.x) / len;
+        let h = len / (sides[k].points.len() + 1) as f64;
+        for &p in &sides[k].points {
+            let g = p + inward * (0.5 * h);
+            // Keep guards at least a quarter spacing from every loop edge, and inside the loop.
+            let clear = (0..n)
+                .all(|i| distance_to_segment(g, loop_xy[i], loop_xy[(i + 1) % n]) >= 0.25 * h);
+            if clear && point_in_polygon(loop_xy, g) {
+                guards.push(g);
+            }
+        }
+    }
+    guards
+}
+
+fn distance_to_segment(p: Point, a: Point, b: Point) -> f64 {
+    let ab = b - a;
+    let l2 = ab.hypot2();
+    let t = if l2 > 0.0 { ((p - a).dot(ab) / l2).clamp(0.0, 1.0) } else { 0.0 };
+    (p - a.lerp(b, t)).hypot()
+}
+
+/// Constrained Delaunay refinement of the simple loop with the guard points inside; loop
+/// vertices keep their indices.
+fn triangulate_region(
+    loop_xy: &[Point],
+    guards: &[Point],
+) -> Result<(Vec<[u32; 3]>, Vec<Point>), PatchError> {
     let n = loop_xy.len();
     let mut cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::new();
     let mut handles = Vec::with_capacity(n);
@@ -140,6 +183,10 @@ fn triangulate_region(loop_xy: &[Point]) -> Result<(Vec<[u32; 3]>, Vec<Point>), 
     // A simple loop has distinct vertices, so spade returns one new handle per insertion, in order.
     if handles.iter().enumerate().any(|(i, h)| h.index() != i) {
         return Err(PatchError::NotSimple);
+    }
+    for g in guards {
+        cdt.insert(Point2::new(g.x, g.y))
+            .map_err(|e| PatchError::Solve(format!("cannot insert a guard point: {e:?}")))?;
     }
     for i in 0..n {
         if !cdt.can_add_constraint(handles[i], handles[(i + 1) % n]) {

@@ -60,6 +60,9 @@ pub struct SixfoldOptions {
     /// Stagger of the vertex row next to each seam, as a fraction of the local edge length.
     /// Default 0.15; 0 disables it.
     pub seam_stagger: f64,
+    /// Re-mesh (up to [`MAX_CALIBRATION_ROUNDS`] times) with the spacing corrected until the
+    /// area-weighted median tile is within 3 % of `tile_mm`. Default true.
+    pub calibrate_scale: bool,
 }
 
 impl Default for SixfoldOptions {
@@ -71,6 +74,7 @@ impl Default for SixfoldOptions {
             smoothing_iterations: 12,
             curve_tolerance_mm: 0.01,
             seam_stagger: 0.15,
+            calibrate_scale: true,
         }
     }
 }
@@ -172,6 +176,29 @@ pub enum SixfoldError {
     },
 }
 
+/// Re-meshing rounds that correct the spacing towards the nominal tile size.
+pub const MAX_CALIBRATION_ROUNDS: usize = 3;
+
+/// Area-weighted median over all triangles of the print scale a triangle gets as one tile:
+/// an equilateral lattice triangle has area √3/4 pattern units², so a mm triangle of area A has
+/// scale √(√3/4 / A) · tile_mm.
+fn median_scale(pieces: &[PieceMesh], tile_mm: f64) -> f64 {
+    let mut values: Vec<(f64, f64)> = pieces
+        .iter()
+        .flat_map(|pm| {
+            pm.triangles.iter().map(|t| {
+                let [a, b, c] = t.map(|i| pm.vertices[i as usize]);
+                let area = 0.5 * (b - a).cross(c - a);
+                ((3f64.sqrt() / 4.0 / area.max(f64::MIN_POSITIVE)).sqrt() * tile_mm, area)
+            })
+        })
+        .collect();
+    if values.is_empty() {
+        return 1.0;
+    }
+    assemble::weighted_percentile(&mut values, 0.5)
+}
+
 /// Extra meshing rounds with denser boundary sampling before a curve leaving its triangle is an
 /// error.
 pub const MAX_BOUNDARY_ROUNDS: usize = 4;
@@ -215,10 +242,22 @@ pub fn sixfold(
     };
     let mut mesh_ms = 0.0;
     let mut round = 0;
+    let mut calibration = 0;
     loop {
         let t = Instant::now();
         let mesh = mesh_garment(garment, &mesh_opts)?;
         mesh_ms += t.elapsed().as_secs_f64() * 1e3;
+        // Narrow pieces force triangles smaller than the spacing asks for: re-mesh with the
+        // spacing corrected by the measured scale until the median tile is within 3 % of nominal.
+        let scale = median_scale(&mesh.pieces, tile_mm);
+        if opts.calibrate_scale
+            && calibration < MAX_CALIBRATION_ROUNDS
+            && (scale - 1.0).abs() > 0.03
+        {
+            mesh_opts.spacing_mm *= scale;
+            calibration += 1;
+            continue;
+        }
         match sixfold_on_mesh(garment, &mesh.pieces, group, tile_mm, opts) {
             Ok(mut result) => {
                 result.stats.boundary_rounds = round;

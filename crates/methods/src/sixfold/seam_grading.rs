@@ -73,7 +73,9 @@ pub fn seam_alignment(
 }
 
 /// Push each free vertex adjacent to a seam vertex by ±`amount` × its mean edge length along the
-/// seam's inward normal, the sign alternating with the loop index of its first seam neighbour.
+/// seam's inward normal. The sign alternates along the boundary: the vertices are ranked by the
+/// loop index of their first seam neighbour, then by position along the seam, and consecutive
+/// ranks get opposite signs, so consecutive second-row edges tilt out of parallel.
 /// `loop_index[v]` is v's position in the boundary loop (`None` inside). Returns how many moved.
 pub fn stagger_second_row(
     vertices: &mut [Point],
@@ -87,17 +89,16 @@ pub fn stagger_second_row(
         return 0;
     }
     let adjacency = VertexTriangles::new(vertices.len(), triangles);
-    let mut moved = 0;
+    // (first seam neighbour's loop index, position along the seam, vertex, tangent, mean edge).
+    let mut row: Vec<(usize, f64, usize, Vec2, f64)> = Vec::new();
     for v in 0..vertices.len() {
         if fixed[v] {
             continue;
         }
-        let ring = adjacency.of(v);
-        // The seam neighbour with the lowest loop index, and the mean edge length at v.
         let mut first: Option<(usize, Vec2)> = None;
         let mut length = 0.0;
         let mut edges = 0usize;
-        for &t in ring {
+        for &t in adjacency.of(v) {
             for &w in &triangles[t as usize] {
                 let w = w as usize;
                 if w == v {
@@ -112,12 +113,19 @@ pub fn stagger_second_row(
                 }
             }
         }
-        let Some((k, tangent)) = first else { continue };
-        let h = length / edges.max(1) as f64;
+        if let Some((k, tangent)) = first {
+            let along = vertices[v].to_vec2().dot(tangent);
+            row.push((k, along, v, tangent, length / edges.max(1) as f64));
+        }
+    }
+    row.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let mut moved = 0;
+    for (rank, &(_, _, v, tangent, h)) in row.iter().enumerate() {
         // Inward normal of a counter-clockwise loop: the tangent turned left.
         let normal = Vec2::new(-tangent.y, tangent.x);
-        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = if rank % 2 == 0 { 1.0 } else { -1.0 };
         let old = vertices[v];
+        let ring = adjacency.of(v);
         let mut step = amount * h * sign;
         for _ in 0..4 {
             vertices[v] = old + normal * step;
@@ -159,7 +167,7 @@ mod tests {
         for i in 0..n {
             triangles.push([id(0, i), id(0, i + 1), id(1, i)]);
             triangles.push([id(1, i), id(2, i + 1), id(2, i)]);
-            if i + 1 <= n - 1 {
+            if i < n - 1 {
                 triangles.push([id(0, i + 1), id(1, i + 1), id(1, i)]);
                 triangles.push([id(1, i), id(1, i + 1), id(2, i + 1)]);
             }

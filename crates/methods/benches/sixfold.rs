@@ -1,0 +1,33 @@
+//! Timing of the whole sixfold method (meshing included) on the GarmentCode tshirt at tile sizes
+//! 30, 60 and 120 mm.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::path::PathBuf;
+use unseam_garment::load_garment;
+use unseam_methods::sixfold::{SixfoldOptions, sixfold};
+use unseam_wallpaper::{Group, GroupName};
+
+fn tshirt(c: &mut Criterion) {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/garmentcode/tshirt.json");
+    let garment = match load_garment(&path) {
+        Ok(l) => l.garment,
+        Err(e) => panic!("{e}"),
+    };
+    let group = Group::new(GroupName::P6m);
+    let mut g = c.benchmark_group("sixfold_tshirt");
+    g.sample_size(10);
+    for tile in [30.0, 60.0, 120.0] {
+        g.bench_function(format!("tile_{tile}mm"), |b| {
+            b.iter(|| {
+                let r = sixfold(black_box(&garment), &group, tile, &SixfoldOptions::default());
+                black_box(r.map(|r| r.stats.output_triangles).unwrap_or(0))
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, tshirt);
+criterion_main!(benches);
