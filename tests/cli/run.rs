@@ -10,6 +10,8 @@ use unseam_garment::{ARCLEN_ACCURACY_MM, Garment};
 
 const DPI: f64 = 100.0;
 const ALLOWANCE_MM: f64 = 10.0;
+/// How far inside each side of a seam its pixels are compared, mm.
+const INSET_MM: f64 = 0.15;
 
 /// Run the tshirt with `builtin:p6m` through `method` (marks off) once; the output folder.
 fn run_once(method: &str) -> PathBuf {
@@ -84,6 +86,22 @@ fn read_png(p: &Path) -> Png {
 }
 
 impl Png {
+    /// Bilinear interpolation between pixel centres (colour only), None outside.
+    fn bilinear(&self, x: f64, y: f64) -> Option<[u8; 4]> {
+        let (fx, fy) = (x - 0.5, y - 0.5);
+        let (x0, y0) = (fx.floor(), fy.floor());
+        let (tx, ty) = (fx - x0, fy - y0);
+        let c = |dx: f64, dy: f64| self.at(x0 + dx + 0.5, y0 + dy + 0.5);
+        let (a, b, cc, d) = (c(0.0, 0.0)?, c(1.0, 0.0)?, c(0.0, 1.0)?, c(1.0, 1.0)?);
+        let mut out = [0u8; 4];
+        for k in 0..4 {
+            let top = a[k] as f64 * (1.0 - tx) + b[k] as f64 * tx;
+            let bot = cc[k] as f64 * (1.0 - tx) + d[k] as f64 * tx;
+            out[k] = (top * (1.0 - ty) + bot * ty).round() as u8;
+        }
+        Some(out)
+    }
+
     fn at(&self, x: f64, y: f64) -> Option<[u8; 4]> {
         if x < 0.0 || y < 0.0 || x >= self.w as f64 || y >= self.h as f64 {
             return None;
@@ -173,7 +191,7 @@ fn piece_pngs_have_the_physical_size_dpi_and_alpha_of_the_cut_piece() {
                     f.left + (x as f64 + 0.5) / k,
                     f.top - (y as f64 + 0.5) / k,
                 );
-                let inside = unseam_geom::point_in_polygon(p, &poly);
+                let inside = unseam_geom::point_in_polygon(&poly, p);
                 let d = if inside { 0.0 } else { dist_to_polyline(p, &poly) };
                 let a = png.at(x as f64, y as f64).expect("in image")[3];
                 if inside || d < ALLOWANCE_MM - margin_mm {
@@ -228,11 +246,12 @@ fn seam_mismatch(out: &Path, g: &Garment) -> f64 {
         // Counter-clockwise loop: the interior is to the left of the direction.
         let n = unseam_geom::Vec2::new(-d.y, d.x) / d.hypot();
         let f = Frame::of(g, piece);
-        let (x, y) = f.px(q + n * 1.0);
-        pngs[piece].at(x, y)
+        let (x, y) = f.px(q + n * INSET_MM);
+        pngs[piece].bilinear(x, y)
     };
     let (mut sum, mut n) = (0.0, 0);
     for seam in &g.seams {
+        let (s0, n0) = (sum, n);
         for i in 0..40 {
             let s = 0.05 + 0.9 * i as f64 / 39.0;
             let a = inside(seam.a.piece, seam.a.segment, s);
@@ -242,6 +261,12 @@ fn seam_mismatch(out: &Path, g: &Garment) -> f64 {
                 n += 1;
             }
         }
+        eprintln!(
+            "{} ~ {}: {:.1}",
+            g.segment_name(seam.a),
+            g.segment_name(seam.b),
+            (sum - s0) / (n - n0).max(1) as f64
+        );
     }
     assert!(n > 100, "only {n} seam pairs");
     sum / n as f64
