@@ -153,7 +153,9 @@ pub fn mesh_garment(g: &Garment, opts: &MeshOptions) -> Result<GarmentMesh, Mesh
             // Doubling one side of a seam doubles its partner too; a piece already meshed
             // whose counts grew must be meshed again.
             equalise_seams(g, &mut counts);
-            grade(g, &mut counts);
+            if opts.grade_joints {
+                grade(g, &mut counts);
+            }
             for (pi, slot) in done.iter_mut().enumerate() {
                 if let Some(m) = slot {
                     if m.boundary.len() != counts[pi].iter().sum::<usize>() {

@@ -15,6 +15,7 @@ mod error;
 mod garment_mesh;
 mod harmonic;
 mod laplacian;
+mod lattice;
 mod options;
 pub mod quality;
 mod sampling;
@@ -26,7 +27,7 @@ pub use garment_mesh::{
 };
 pub use harmonic::{HarmonicSolver, harmonic_map};
 pub use laplacian::cotan_laplacian;
-pub use options::MeshOptions;
+pub use options::{Interior, MeshOptions};
 pub use quality::SharpCorner;
 pub use sampling::{BoundarySamples, BoundaryVertex, PieceSamples, sample_boundaries};
 pub use triangulate::triangulate_polygon;

@@ -24,6 +24,29 @@ pub struct MeshOptions {
     /// spacing: [`MeshOptions::AREA_FACTOR`] times the area √3/4·h² of the equilateral triangle of
     /// side h, which makes interior edges about as long as boundary edges.
     pub max_area_mm2: Option<f64>,
+    /// Grade the boundary counts at segment joints (edges meeting at a joint within
+    /// [`MAX_EDGE_RATIO`](crate::sampling::MAX_EDGE_RATIO), carried across seams) so refinement
+    /// reaches the angle limit next to short segments. Default true. Off, every segment gets
+    /// ⌈L/h⌉ edges (at least `min_samples_per_segment + 1`, the larger over each seam) and a short
+    /// segment stays one edge or a few: the boundary spacing stays ≈ h everywhere, at the price of
+    /// a few triangles below the angle limit at joints with short segments.
+    pub grade_joints: bool,
+    /// How the interior is filled. Default [`Interior::Refined`].
+    pub interior: Interior,
+}
+
+/// How a piece's interior is filled with vertices.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Interior {
+    /// Steiner points from spade's quality refinement only (angle and area limits).
+    Refined,
+    /// First the points of an equilateral lattice of side `spacing_mm` (rows along x) inside the
+    /// piece at least `clearance × spacing_mm` from the boundary, then the quality refinement;
+    /// interior triangles are exactly equilateral and only a band along the boundary is graded.
+    Lattice {
+        /// Clearance from the sampled boundary, in units of the spacing (≥ 0; about 0.5 suits).
+        clearance: f64,
+    },
 }
 
 impl Default for MeshOptions {
@@ -33,6 +56,8 @@ impl Default for MeshOptions {
             min_angle_deg: 28.0,
             min_samples_per_segment: 1,
             max_area_mm2: None,
+            grade_joints: true,
+            interior: Interior::Refined,
         }
     }
 }
@@ -71,6 +96,13 @@ impl MeshOptions {
                 "minimum angle must be in (0°, 34°] (refinement need not terminate above), got {}°",
                 self.min_angle_deg
             )));
+        }
+        if let Interior::Lattice { clearance } = self.interior {
+            if !(clearance.is_finite() && clearance >= 0.0) {
+                return Err(MeshError::InvalidOptions(format!(
+                    "lattice clearance must be a non-negative multiple of the spacing, got {clearance}"
+                )));
+            }
         }
         let area = self.max_area();
         if !(area.is_finite() && area > 0.0) {

@@ -103,7 +103,9 @@ pub(crate) fn edge_counts(g: &Garment, opts: &MeshOptions) -> Result<Vec<Vec<usi
         counts.push(piece_counts);
     }
     equalise_seams(g, &mut counts);
-    grade(g, &mut counts);
+    if opts.grade_joints {
+        grade(g, &mut counts);
+    }
     Ok(counts)
 }
 

@@ -12,7 +12,8 @@
 //! (they are reported by [`crate::quality`]). Spade can panic on a precision failure deep in its
 //! refinement; that is caught here and returned as an error rather than brought down on the user.
 
-use crate::options::MeshOptions;
+use crate::lattice::lattice_points;
+use crate::options::{Interior, MeshOptions};
 use kurbo::Point;
 use spade::handles::FixedFaceHandle;
 use spade::{
@@ -48,7 +49,14 @@ pub(crate) fn triangulate_loop(
     if n < 3 {
         return Err(LoopError::Spade(format!("a loop needs at least 3 points, got {n}")));
     }
-    let vertices: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
+    let mut vertices: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
+    if let Interior::Lattice { clearance } = opts.interior {
+        // After the loop, so the loop keeps indices 0..n; clear of the boundary, so no lattice
+        // point coincides with or lies on a loop edge.
+        let lattice = lattice_points(points, opts.spacing_mm, clearance * opts.spacing_mm);
+        vertices.extend(lattice.iter().map(|p| Point2::new(p.x, p.y)));
+    }
+    let total = vertices.len();
     let edges: Vec<[usize; 2]> = (0..n).map(|i| [i, (i + 1) % n]).collect();
     let max_area = opts.max_area();
     // Budget of Steiner points: about two vertices per area-limit triangle of the loop's area
@@ -64,7 +72,7 @@ pub(crate) fn triangulate_loop(
             |e| conflicts.push(e),
         )
         .map_err(|e| LoopError::Spade(format!("{e:?}")))?;
-        if cdt.num_vertices() != n {
+        if cdt.num_vertices() != total {
             let first = first_coincident(points);
             return Err(LoopError::Coincident(first));
         }

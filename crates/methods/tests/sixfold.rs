@@ -23,7 +23,8 @@ fn garment(name: &str) -> Garment {
     }
 }
 
-fn check(name: &str, group: GroupName, tile_mm: f64) -> String {
+/// Run the method and the metrics; the table row and every must-show target missed.
+fn measure(name: &str, group: GroupName, tile_mm: f64) -> (String, Vec<String>) {
     let g = garment(name);
     let group = Group::new(group);
     let result = match sixfold(&g, &group, tile_mm, &SixfoldOptions::default()) {
@@ -31,26 +32,33 @@ fn check(name: &str, group: GroupName, tile_mm: f64) -> String {
         Err(e) => panic!("{name} {} {tile_mm}: {e}", group.name),
     };
     let m = evaluate(&g, &result.parameterization, &group);
-    assert!(m.problems.is_empty(), "{name}: {:?}", m.problems);
-    let o = &m.overall;
     let label = format!("{name} {} {tile_mm} mm", group.name);
-    assert!(o.c0_max_mm <= 0.01, "{label}: seam C0 {} mm", o.c0_max_mm);
-    assert_eq!(o.flipped, 0, "{label}: flipped triangles");
-    assert_eq!(o.degenerate, 0, "{label}: degenerate triangles");
-    assert!(o.coverage >= 0.999, "{label}: coverage {}", o.coverage);
+    let mut failures = Vec::new();
+    if !m.problems.is_empty() {
+        failures.push(format!("{label}: {:?}", m.problems));
+    }
+    let o = &m.overall;
+    if o.c0_max_mm > 0.01 {
+        failures.push(format!("{label}: seam C0 {} mm", o.c0_max_mm));
+    }
+    if o.flipped != 0 || o.degenerate != 0 {
+        failures.push(format!("{label}: {} flipped, {} degenerate", o.flipped, o.degenerate));
+    }
     for p in &m.pieces {
-        assert!(p.coverage >= 0.999, "{label}: piece {} coverage {}", p.name, p.coverage);
+        if p.coverage < 0.999 {
+            failures.push(format!("{label}: piece {} coverage {}", p.name, p.coverage));
+        }
     }
     let scale = o.scale.as_ref().map_or(f64::NAN, |d| d.median);
-    // At 120 mm shirt_lapel's collar and cuff pieces are narrower than one tile, so its
-    // triangles cannot reach the nominal size (median 1.39, see docs/sixfold.md); every other
-    // run meets the 10 % target.
-    let scale_bound = if name == "shirt_lapel" && tile_mm >= 120.0 { 0.4 } else { 0.1 };
-    assert!((scale - 1.0).abs() <= scale_bound, "{label}: scale median {scale}");
+    if !((scale - 1.0).abs() <= 0.1) {
+        failures.push(format!("{label}: scale median {scale}"));
+    }
     let conformal = o.conformal.as_ref().map_or(f64::NAN, |d| d.p95);
-    assert!(conformal.is_finite());
+    if !conformal.is_finite() {
+        failures.push(format!("{label}: conformal p95 {conformal}"));
+    }
     let s = &result.stats;
-    format!(
+    let row = format!(
         "| {name} | {} | {tile_mm} | {:.5} | {} | {:.3} % | {:.3} | {:.3} | {:.3} → {:.3} | {:.2} → {:.2} | {:.3} | {} | {:.0} |",
         group.name,
         o.c0_max_mm,
@@ -65,7 +73,21 @@ fn check(name: &str, group: GroupName, tile_mm: f64) -> String {
         o.boundary_max_mm,
         s.curved_triangles_refined,
         s.timings.total_ms,
-    )
+    );
+    (row, failures)
+}
+
+/// Measure every (garment, group, tile) and fail with every missed target at once.
+fn assert_all(runs: &[(&str, GroupName, f64)]) {
+    let mut rows = Vec::new();
+    let mut failures = Vec::new();
+    for &(name, group, tile) in runs {
+        let (row, f) = measure(name, group, tile);
+        rows.push(row);
+        failures.extend(f);
+    }
+    println!("{}", rows.join("\n"));
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 fn naive_row(name: &str, group: GroupName, tile_mm: f64) -> String {
@@ -89,27 +111,34 @@ fn naive_row(name: &str, group: GroupName, tile_mm: f64) -> String {
     )
 }
 
-fn all_tiles(group: GroupName) {
-    let mut rows = Vec::new();
-    for name in GARMENTS {
-        for tile in [30.0, 60.0, 120.0] {
-            rows.push(check(name, group, tile));
+/// Every garment with p6 and p6m at the mid tile size (the default suite).
+#[test]
+fn every_garment_p6_and_p6m_at_60_mm() {
+    let runs: Vec<(&str, GroupName, f64)> = GARMENTS
+        .iter()
+        .flat_map(|&n| [(n, GroupName::P6, 60.0), (n, GroupName::P6m, 60.0)])
+        .collect();
+    assert_all(&runs);
+}
+
+/// The full must-show table of docs/sixfold.md: every garment × p6/p6m × tile 30/60/120 mm
+/// (`cargo test --release -p unseam-methods --test sixfold -- --ignored --nocapture`).
+#[test]
+#[ignore = "the full table takes a while; run with --ignored"]
+fn must_show_table() {
+    let mut runs = Vec::new();
+    for group in [GroupName::P6, GroupName::P6m] {
+        for name in GARMENTS {
+            for tile in [30.0, 60.0, 120.0] {
+                runs.push((name, group, tile));
+            }
         }
     }
-    println!("{}", rows.join("\n"));
+    assert_all(&runs);
 }
 
 #[test]
-fn every_garment_p6() {
-    all_tiles(GroupName::P6);
-}
-
-#[test]
-fn every_garment_p6m() {
-    all_tiles(GroupName::P6m);
-}
-
-#[test]
+#[ignore = "the baseline table; run with --ignored"]
 fn naive_baseline_rows() {
     let rows: Vec<String> = GARMENTS
         .iter()

@@ -36,7 +36,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::time::Instant;
 use unseam_garment::Garment;
-use unseam_mesh::{MeshError, MeshOptions, PieceMesh, mesh_garment};
+use unseam_mesh::{Interior, MeshError, MeshOptions, PieceMesh, mesh_garment};
 use unseam_param::{Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
 
@@ -51,6 +51,10 @@ pub struct SixfoldOptions {
     pub min_samples_per_segment: Option<usize>,
     /// Minimum angle of the quality mesh (degrees). Default 28.
     pub min_angle_deg: f64,
+    /// The interior is an equilateral lattice of side spacing (one tile per triangle, conformal
+    /// distortion 1) kept this many spacings clear of the boundary; the band between is a
+    /// constrained Delaunay refinement. Default 0.5.
+    pub lattice_clearance: f64,
     /// Rounds of Delaunay flips + Laplacian smoothing of the interior. Default 12; 0 keeps the
     /// quality mesh as it is.
     pub smoothing_iterations: usize,
@@ -71,6 +75,7 @@ impl Default for SixfoldOptions {
             spacing_factor: 1.0,
             min_samples_per_segment: None,
             min_angle_deg: 28.0,
+            lattice_clearance: 0.5,
             smoothing_iterations: 12,
             curve_tolerance_mm: 0.01,
             seam_stagger: 0.15,
@@ -237,8 +242,10 @@ pub fn sixfold(
     let mut mesh_opts = MeshOptions {
         spacing_mm: tile_mm * opts.spacing_factor,
         min_angle_deg: opts.min_angle_deg,
-        min_samples_per_segment: opts.min_samples_per_segment.unwrap_or(1),
+        min_samples_per_segment: opts.min_samples_per_segment.unwrap_or(0),
         max_area_mm2: None,
+        grade_joints: false,
+        interior: Interior::Lattice { clearance: opts.lattice_clearance },
     };
     let mut mesh_ms = 0.0;
     let mut round = 0;
