@@ -4,13 +4,16 @@
 use proptest::prelude::*;
 use std::path::PathBuf;
 use unseam_garment::{Garment, load_garment};
+use unseam_mesh::{MeshOptions, mesh_garment};
+use unseam_methods::naive::naive;
 use unseam_methods::shape::dense::SymMatrix;
 use unseam_methods::shape::lattice_search::{
     SearchBudget, Solver, closest_lattice_point, objective,
 };
 use unseam_methods::shape::least_squares::{Row, evaluate, solve_mixed};
 use unseam_methods::shape::rotation::{RotationEdge, sync_rotations};
-use unseam_methods::shape::{SeamMode, ShapeOptions, shape};
+use unseam_methods::shape::{SeamMode, ShapeOptions, shape, shape_on_mesh};
+use unseam_metrics::triangle_distortion;
 use unseam_wallpaper::{Group, GroupName};
 
 fn garment(name: &str) -> Garment {
@@ -40,46 +43,129 @@ fn tile_for(g: &Garment, tiles: f64) -> f64 {
     width / tiles
 }
 
+/// Area-weighted 5th and 95th percentile of the per-triangle print scale (1 = nominal tile size).
+fn scale_p05_p95(p: &unseam_param::Parameterization) -> (f64, f64) {
+    let mut v: Vec<(f64, f64)> = p
+        .pieces
+        .iter()
+        .flat_map(|piece| triangle_distortion(piece, p.tile_mm))
+        .filter(|d| d.scale.is_finite() && d.area_mm2 > 0.0)
+        .map(|d| (d.scale, d.area_mm2))
+        .collect();
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let total: f64 = v.iter().map(|s| s.1).sum();
+    let q = |f: f64| {
+        let mut acc = 0.0;
+        for &(x, w) in &v {
+            acc += w;
+            if acc >= f * total {
+                return x;
+            }
+        }
+        v.last().map_or(f64::NAN, |s| s.0)
+    };
+    (q(0.05), q(0.95))
+}
+
+/// One measured cell of the table.
+struct Cell {
+    c0: f64,
+    c1: f64,
+    flips: usize,
+    conformal_p95: f64,
+    scale: (f64, f64),
+}
+
+fn cell(g: &Garment, p: &unseam_param::Parameterization, grp: &Group) -> Cell {
+    let m = unseam_metrics::evaluate(g, p, grp);
+    Cell {
+        c0: m.overall.c0_max_mm,
+        c1: m.overall.c1_mean,
+        flips: m.overall.flipped + m.overall.degenerate,
+        conformal_p95: m.overall.conformal.as_ref().map_or(f64::NAN, |d| d.p95),
+        scale: scale_p05_p95(p),
+    }
+}
+
+/// The measurement table of docs/shape.md (markdown on stdout): every garment × p4/p4m/p4g ×
+/// ≈1, 5, 20 tiles across, the transfer variant, `--seams fixed` and the naive baseline, all
+/// judged by `unseam_metrics::evaluate`.
 #[test]
-#[ignore = "prints the measurement table of docs/shape.md"]
+#[ignore = "prints the measurement table of docs/shape.md (about a minute in --release)"]
 fn measurement_table() {
+    println!(
+        "| garment | group | tiles | C0 mm | flips (harmonic→final) | corners bnd→harm→final | C1 transfer / fixed / naive | conformal p95 transfer / fixed / naive | scale p05–p95 transfer / fixed / naive | flips fixed | rotation | translation | harmonic | untangle |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let only = std::env::var("SHAPE_TABLE_ONLY").ok();
     for name in GARMENTS {
+        if only.as_deref().is_some_and(|o| o != name) {
+            continue;
+        }
         let g = garment(name);
+        let Ok(mesh) = mesh_garment(&g, &MeshOptions::default()) else {
+            println!("| {name} | mesh failed |");
+            continue;
+        };
         for group in [GroupName::P4, GroupName::P4m, GroupName::P4g] {
+            let grp = Group::new(group);
             for tiles in [1.0, 5.0, 20.0] {
-                for seams in [SeamMode::Transfer, SeamMode::Fixed] {
-                    let grp = Group::new(group);
-                    let tile = tile_for(&g, tiles);
-                    let opts = ShapeOptions { seams, allow_folds: true, ..ShapeOptions::default() };
-                    match shape(&g, &grp, tile, &opts) {
-                        Ok(r) => {
-                            let m = unseam_metrics::evaluate(&g, &r.parameterization, &grp);
-                            let rep = &r.report;
-                            println!(
-                                "{name:15} {group:4} {tiles:3} {seams:?} c0={:.4} c1={:.3} flips={} folds1={} corners {}→{} conf_p95={:.3} rot={:?} {:.2}° {:.3}s trans={:?} int={} cones={} {:.3}s move={:.1}mm harm={} {:.3}s unmatched={}",
-                                m.overall.c0_max_mm,
-                                m.overall.c1_mean,
-                                m.overall.flipped,
-                                rep.folds_first_solve,
-                                rep.corner_violations_boundary,
-                                rep.corner_violations_final,
-                                m.overall.conformal.as_ref().map_or(f64::NAN, |d| d.p95),
-                                rep.rotation.solver,
-                                rep.rotation.rms_residual_deg,
-                                rep.rotation.seconds,
-                                rep.translation.solver,
-                                rep.translation.integers,
-                                rep.translation.cones,
-                                rep.translation.seconds,
-                                rep.max_corner_move_mm,
-                                rep.harmonic_unknowns,
-                                rep.harmonic_seconds,
-                                rep.unmatched_seams.len(),
-                            );
-                        }
-                        Err(e) => println!("{name:15} {group:4} {tiles:3} {seams:?} ERROR {e}"),
-                    }
+                if std::env::var("SHAPE_TABLE_TILES").is_ok_and(|t| t != tiles.to_string()) {
+                    continue;
                 }
+                let tile = tile_for(&g, tiles);
+                let run = |seams| {
+                    let opts = ShapeOptions { seams, allow_folds: true, ..ShapeOptions::default() };
+                    shape_on_mesh(&g, &mesh, &grp, tile, &opts)
+                };
+                let (t, f) = match (run(SeamMode::Transfer), run(SeamMode::Fixed)) {
+                    (Ok(t), Ok(f)) => (t, f),
+                    (Err(e), _) | (_, Err(e)) => {
+                        println!("| {name} | {group} | {tiles} | error: {e} |");
+                        continue;
+                    }
+                };
+                let naive = naive(&g, &mesh, &grp, tile);
+                let (ct, cf, cn) = (
+                    cell(&g, &t.parameterization, &grp),
+                    cell(&g, &f.parameterization, &grp),
+                    cell(&g, &naive, &grp),
+                );
+                let r = &t.report;
+                println!(
+                    "| {name} | {group} | {tiles} | {:.4} | {}→{} | {}→{}→{} | {:.3} / {:.3} / {:.3} | {:.2} / {:.2} / {:.2} | {:.2}–{:.2} / {:.2}–{:.2} / {:.2}–{:.2} | {} | {:?} {:.2e} (lb {:.2e}) {:.0} ms | {:?} {:.2e} (lb {:.2e}) {:.0} ms | {} unknowns {:.2} s | {} rounds {:.2} s |",
+                    ct.c0,
+                    r.folds_first_solve,
+                    ct.flips,
+                    r.corner_violations_boundary,
+                    r.corner_violations_harmonic,
+                    r.corner_violations_final,
+                    ct.c1,
+                    cf.c1,
+                    cn.c1,
+                    ct.conformal_p95,
+                    cf.conformal_p95,
+                    cn.conformal_p95,
+                    ct.scale.0,
+                    ct.scale.1,
+                    cf.scale.0,
+                    cf.scale.1,
+                    cn.scale.0,
+                    cn.scale.1,
+                    cf.flips,
+                    r.rotation.solver,
+                    r.rotation.objective,
+                    r.rotation.lower_bound,
+                    r.rotation.seconds * 1e3,
+                    r.translation.solver,
+                    r.translation.objective,
+                    r.translation.lower_bound,
+                    r.translation.seconds * 1e3,
+                    r.harmonic_unknowns,
+                    r.harmonic_seconds,
+                    r.untangle.len(),
+                    r.untangle_seconds,
+                );
             }
         }
     }
@@ -252,10 +338,6 @@ fn seams_are_continuous_on_every_garment_and_group() {
             } else {
                 assert!(unmatched.is_empty(), "{name} {group}: {unmatched:?}");
             }
-            assert!(
-                r.report.folds_first_solve == 0 || !r.report.repairs.is_empty(),
-                "{name} {group}: folds must trigger the repair"
-            );
             assert!(
                 m.overall.c1_mean < fixed.overall.c1_mean,
                 "{name} {group}: C1 with transfer {} not below fixed {}",

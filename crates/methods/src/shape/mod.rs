@@ -13,7 +13,10 @@
 //! 5. [`harmonic`]: one SPD Dirichlet system for the whole garment in which a seam vertex and its
 //!    partner are one unknown up to the transfer (eq. 5.7), or the thesis's fixed-boundary
 //!    variant ([`SeamMode::Fixed`]) for comparison;
-//! 6. [`quality`]: folded triangles and corners whose convexity flipped, before and after.
+//! 6. [`quality`]: folded triangles and corners whose convexity flipped, before and after;
+//! 7. [`untangle`]: if the harmonic map folds, the foldover-free untangling energy (Garanzha et
+//!    al. 2021) minimised over the same shared unknowns ([`lbfgs`]), so seams stay exact, local
+//!    to the folds first, then the whole garment; the result is checked with exact predicates.
 //!
 //! Invariants of the result: for every used seam, uv_a(s) = T(uv_b(partner(s))) to rounding, with
 //! T a symmetry of every p4/p4m/p4g print (origin on a 4-fold centre, unit square lattice); every
@@ -26,28 +29,32 @@ pub mod boundary;
 pub mod dense;
 pub mod harmonic;
 pub mod lattice_search;
+pub mod lbfgs;
 pub mod least_squares;
 pub mod quality;
 pub mod rotation;
 pub mod transfer;
 pub mod translation;
+pub mod untangle;
 
 pub use boundary::SeamCurve;
 pub use lattice_search::{SearchBudget, Solver};
 pub use rotation::RotationSync;
 pub use transfer::Transfer;
 pub use translation::CornerPlacement;
+pub use untangle::UntangleRound;
 
-use harmonic::{PieceSystem, Role, TransferSystem, vertex_uv};
+pub use harmonic::{PieceSystem, Role, TransferSystem, vertex_uv};
 use kurbo::{Point, Vec2};
-use rotation::{RotationEdge, sync_rotations};
+pub use rotation::{RotationEdge, sync_rotations};
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::time::Instant;
-use translation::{SeamLink, place_corners};
+pub use translation::{SeamLink, place_corners};
 use unseam_garment::{Garment, Seam};
 use unseam_mesh::{GarmentMesh, MeshOptions, mesh_garment};
 use unseam_param::{Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
+pub use untangle::{UntanglePiece, untangle};
 
 /// How seams enter the harmonic map.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
@@ -72,7 +79,7 @@ pub enum FreeBoundary {
 }
 
 /// Options of the method (defaults: transfer seams, blended seam curves, natural free
-/// boundaries, 5 mm / 28° mesh, exact search budget, fail on folds).
+/// boundaries, 5 mm / 28° mesh, exact search budget, untangle folds, fail on folds left).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ShapeOptions {
     /// Seam handling in the harmonic map. Default [`SeamMode::Transfer`].
@@ -88,7 +95,6 @@ pub struct ShapeOptions {
     /// Return a folded map instead of failing (for measuring; default false).
     pub allow_folds: bool,
 }
-
 
 /// A seam the method could not make continuous, and why.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -114,12 +120,16 @@ pub struct ShapeReport {
     pub corner_violations_boundary: usize,
     /// Corners whose convexity flipped in the final map.
     pub corner_violations_final: usize,
-    /// Folded triangles of the first solve.
+    /// Corners whose convexity flipped in the harmonic map (before untangling).
+    pub corner_violations_harmonic: usize,
+    /// Folded triangles of the harmonic solve.
     pub folds_first_solve: usize,
     /// Folded triangles in the result.
     pub folds_final: usize,
-    /// What was tried to remove folds, in order, with the folds left after each.
-    pub repairs: Vec<(String, usize)>,
+    /// Untangling regions, in order, with the folds left after each ([`untangle`]).
+    pub untangle: Vec<UntangleRound>,
+    /// Untangling wall time, seconds.
+    pub untangle_seconds: f64,
     /// Scalar unknowns of the harmonic system.
     pub harmonic_unknowns: usize,
     /// Harmonic assembly + factorisation + solve, seconds.
@@ -196,7 +206,7 @@ pub enum ShapeError {
     /// The map folds.
     #[error(
         "garment '{garment}': the pattern-space map folds {count} triangles (worst piece '{piece}': \
-         {in_piece}); try a smaller tile (more tiles across) or --seam-curve blend"
+         {in_piece}) even after untangling; try a smaller tile (more tiles across) or a finer mesh"
     )]
     Folded {
         /// Garment name.
@@ -209,11 +219,6 @@ pub enum ShapeError {
         in_piece: usize,
     },
 }
-
-/// Rounds of local fold repair.
-pub const REPAIR_ROUNDS: usize = 6;
-/// Pinning radius per repair round, in mesh spacings.
-pub const REPAIR_RADIUS_SPACINGS: f64 = 3.0;
 
 /// Where a segment's samples sit in a piece's boundary.
 struct SegmentSamples {
@@ -286,6 +291,43 @@ pub fn shape_on_mesh(
     tile_mm: f64,
     opts: &ShapeOptions,
 ) -> Result<ShapeResult, ShapeError> {
+    shape_with_stages(garment, mesh, group, tile_mm, opts).map(|(r, _)| r)
+}
+
+/// The inputs each stage received, so that every stage can be re-run (and benchmarked) alone:
+/// [`sync_rotations`], [`place_corners`], [`TransferSystem::new`] + solve, [`untangle`].
+#[derive(Debug, Clone)]
+pub struct StageInputs {
+    /// Pieces.
+    pub n_pieces: usize,
+    /// Rotation stage: one edge per used seam.
+    pub rotation_edges: Vec<RotationEdge>,
+    /// Endpoint stage: every corner after rotation sync (pattern units).
+    pub corner_rho: Vec<Point>,
+    /// Endpoint stage: the piece of every corner.
+    pub corner_piece: Vec<usize>,
+    /// Endpoint stage: one link per used seam.
+    pub links: Vec<SeamLink>,
+    /// Harmonic stage: the role of every vertex, per piece.
+    pub roles: Vec<Vec<Role>>,
+    /// Harmonic stage: the rigid placement of every vertex, per piece.
+    pub rigid: Vec<Vec<Point>>,
+    /// Harmonic stage: natural-boundary flags, per piece.
+    pub neumann: Vec<Vec<bool>>,
+    /// Harmonic stage: shared unknowns.
+    pub n_unknowns: usize,
+    /// Untangling stage: the harmonic solution (shared unknowns).
+    pub harmonic_solution: Vec<Point>,
+}
+
+/// [`shape_on_mesh`], also returning what each stage received.
+pub fn shape_with_stages(
+    garment: &Garment,
+    mesh: &GarmentMesh,
+    group: &Group,
+    tile_mm: f64,
+    opts: &ShapeOptions,
+) -> Result<(ShapeResult, StageInputs), ShapeError> {
     check_inputs(group, tile_mm)?;
     let np = garment.pieces.len();
     let samples: Vec<Vec<SegmentSamples>> = garment
@@ -499,31 +541,22 @@ pub fn shape_on_mesh(
             }
         }
     }
-    let solve = |roles: &[Vec<Role>],
-                 neumann: &[Vec<bool>],
-                 n_unknowns: usize|
-     -> Result<Vec<Vec<Point>>, ShapeError> {
-        let systems: Vec<PieceSystem<'_>> = (0..np)
-            .map(|p| PieceSystem {
-                name: &garment.pieces[p].name,
-                mesh: &mesh.pieces[p],
-                roles: &roles[p],
-                rigid: &rigid[p],
-                neumann: &neumann[p],
-            })
-            .collect();
-        let sys = TransferSystem::new(&systems, n_unknowns)
-            .map_err(|source| ShapeError::Harmonic { garment: garment.name.clone(), source })?;
-        let x = sys.solve();
-        Ok(roles.iter().map(|r| vertex_uv(r, &x)).collect())
-    };
-    let mut uv = solve(&roles, &neumann, n_unknowns)?;
+    let systems: Vec<PieceSystem<'_>> = (0..np)
+        .map(|p| PieceSystem {
+            name: &garment.pieces[p].name,
+            mesh: &mesh.pieces[p],
+            roles: &roles[p],
+            rigid: &rigid[p],
+            neumann: &neumann[p],
+        })
+        .collect();
+    let sys = TransferSystem::new(&systems, n_unknowns)
+        .map_err(|source| ShapeError::Harmonic { garment: garment.name.clone(), source })?;
+    let mut x = sys.solve();
+    let harmonic_solution = x.clone();
     let harmonic_seconds = t_h.elapsed().as_secs_f64();
 
-    // (6) Quality, and repair: pin the free boundaries if natural ones fold.
-    let count_folds = |uv: &[Vec<Point>]| -> Vec<usize> {
-        (0..np).map(|p| quality::folded_triangles(&mesh.pieces[p], &uv[p]).len()).collect()
-    };
+    // (6) Quality: count folds and corner flips; untangle folds keeping the seam coupling.
     let corner_violations_boundary: usize = (0..np)
         .map(|p| {
             let mut full = rigid[p].clone();
@@ -531,62 +564,26 @@ pub fn shape_on_mesh(
             quality::corner_violations(&mesh.pieces[p], &full).len()
         })
         .sum();
-    let mut folds = count_folds(&uv);
-    let folds_first_solve: usize = folds.iter().sum();
-    let mut repairs = Vec::new();
-    // Repair: around every folded triangle, pin the boundary vertices within a radius (seam
-    // vertices at their placed seam curve, i.e. locally the fixed variant; unsewn ones at their
-    // carried shape) and solve again, widening the radius each round. The cotangent map of a piece
-    // with a pinned, non-self-intersecting boundary near the fold is locally the thesis's fixed
-    // map, which folds far less (measured in docs/shape.md).
-    let mut current = roles.clone();
-    let mut total = folds_first_solve;
-    for round in 0..REPAIR_ROUNDS {
-        if total == 0 {
-            break;
-        }
-        let radius = opts.mesh.spacing_mm * REPAIR_RADIUS_SPACINGS * (round + 1) as f64;
-        let mut pin = std::collections::BTreeSet::new();
-        let mut changed = false;
-        for p in 0..np {
-            let pm = &mesh.pieces[p];
-            for t in quality::folded_triangles(pm, &uv[p]) {
-                let tri = pm.triangles[t];
-                let c = (pm.vertices[tri[0] as usize].to_vec2()
-                    + pm.vertices[tri[1] as usize].to_vec2()
-                    + pm.vertices[tri[2] as usize].to_vec2())
-                    / 3.0;
-                for v in 0..pm.boundary.len() {
-                    if (pm.vertices[v].to_vec2() - c).hypot() <= radius {
-                        if let Role::Unknown { index, .. } = current[p][v] {
-                            pin.insert(index);
-                        }
-                    }
-                }
-            }
-        }
-        for p in 0..np {
-            for v in 0..mesh.pieces[p].boundary.len() {
-                if let Role::Unknown { index, .. } = current[p][v] {
-                    if pin.contains(&index) {
-                        current[p][v] = Role::Fixed(bnd[p][v]);
-                        changed = true;
-                    }
-                }
-            }
-        }
-        if !changed {
-            break;
-        }
-        let alt = solve_with_unused(&current, &neumann, &solve)?;
-        let alt_folds = count_folds(&alt);
-        total = alt_folds.iter().sum();
-        repairs.push((format!("pin boundary within {radius:.0} mm of folds"), total));
-        if total < folds.iter().sum() {
-            uv = alt;
-            folds = alt_folds;
-        }
-    }
+    let count_folds = |x: &[Point]| -> Vec<usize> {
+        (0..np)
+            .map(|p| quality::folded_triangles(&mesh.pieces[p], &vertex_uv(&roles[p], x)).len())
+            .collect()
+    };
+    let folds_first_solve: usize = count_folds(&x).iter().sum();
+    let corner_violations_harmonic: usize = (0..np)
+        .map(|p| quality::corner_violations(&mesh.pieces[p], &vertex_uv(&roles[p], &x)).len())
+        .sum();
+    let t_u = Instant::now();
+    let untangle_rounds = if folds_first_solve > 0 {
+        let pieces: Vec<UntanglePiece<'_>> =
+            (0..np).map(|p| UntanglePiece { mesh: &mesh.pieces[p], roles: &roles[p] }).collect();
+        untangle(&pieces, &mut x, tile_mm)
+    } else {
+        Vec::new()
+    };
+    let untangle_seconds = t_u.elapsed().as_secs_f64();
+    let folds = count_folds(&x);
+    let uv: Vec<Vec<Point>> = roles.iter().map(|r| vertex_uv(r, &x)).collect();
     let folds_final: usize = folds.iter().sum();
     let corner_violations_final: usize =
         (0..np).map(|p| quality::corner_violations(&mesh.pieces[p], &uv[p]).len()).sum();
@@ -620,7 +617,7 @@ pub fn shape_on_mesh(
         pieces,
     };
     let harmonic_unknowns = 2 * n_unknowns;
-    Ok(ShapeResult {
+    let result = ShapeResult {
         parameterization,
         report: ShapeReport {
             rotation: rot,
@@ -628,9 +625,11 @@ pub fn shape_on_mesh(
             max_corner_move_mm,
             corner_violations_boundary,
             corner_violations_final,
+            corner_violations_harmonic,
             folds_first_solve,
             folds_final,
-            repairs,
+            untangle: untangle_rounds,
+            untangle_seconds,
             harmonic_unknowns,
             harmonic_seconds,
             unmatched_seams: unmatched,
@@ -638,25 +637,18 @@ pub fn shape_on_mesh(
             seam_curve: opts.seam_curve,
             free_boundary: opts.free_boundary,
         },
-    })
-}
-
-/// Solve with some unknown indices no longer referenced: renumber the referenced ones densely.
-fn solve_with_unused<F>(
-    roles: &[Vec<Role>],
-    neumann: &[Vec<bool>],
-    solve: &F,
-) -> Result<Vec<Vec<Point>>, ShapeError>
-where
-    F: Fn(&[Vec<Role>], &[Vec<bool>], usize) -> Result<Vec<Vec<Point>>, ShapeError>,
-{
-    let mut map = std::collections::BTreeMap::new();
-    let mut renumbered = roles.to_vec();
-    for r in renumbered.iter_mut().flatten() {
-        if let Role::Unknown { index, .. } = r {
-            let next = map.len();
-            *index = *map.entry(*index).or_insert(next);
-        }
-    }
-    solve(&renumbered, neumann, map.len())
+    };
+    let stages = StageInputs {
+        n_pieces: np,
+        rotation_edges: edges,
+        corner_rho: rho,
+        corner_piece: piece_of,
+        links,
+        roles,
+        rigid,
+        neumann,
+        n_unknowns,
+        harmonic_solution,
+    };
+    Ok((result, stages))
 }
