@@ -19,7 +19,7 @@
 //! than the clearance" from the 3 × 3 cells around a point. No triangulation crate offers a
 //! clipped lattice with clearance.
 
-use kurbo::Point;
+use kurbo::{Point, Vec2};
 use std::collections::HashMap;
 
 /// √3/2: the row spacing of a hexagonal lattice of side 1.
@@ -143,6 +143,62 @@ pub(crate) fn lattice_points(loop_: &[Point], spacing: f64, clearance: f64) -> V
     }
     points
 }
+
+/// One point per boundary edge of length e ≥ [`ROW_MIN_EDGE`] × `spacing`: the apex of the
+/// equilateral triangle erected inwards on it (midpoint + (√3/2)·e along the inward normal), so the
+/// triangles on the boundary can be equilateral even though the boundary is fixed. An apex is kept
+/// only if no boundary edge is closer than [`ROW_MIN_CLEARANCE`] × its height (concave corners,
+/// narrow parts) and no earlier apex is closer than [`ROW_MIN_GAP`] × e (convex corners).
+pub(crate) fn boundary_row(loop_: &[Point], spacing: f64) -> Vec<Point> {
+    let n = loop_.len();
+    if n < 3 || !(spacing.is_finite() && spacing > 0.0) {
+        return Vec::new();
+    }
+    let (mut lo, mut hi) = (loop_[0], loop_[0]);
+    for p in loop_ {
+        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    let _ = hi;
+    // Counter-clockwise loops have the inside on the left.
+    let side = if crate::quality::loop_is_ccw(loop_) { 1.0 } else { -1.0 };
+    let grid = EdgeGrid::new(loop_, lo, spacing);
+    let mut kept: HashMap<(i64, i64), Vec<Point>> = HashMap::new();
+    let mut row = Vec::new();
+    for i in 0..n {
+        let (a, b) = (loop_[i], loop_[(i + 1) % n]);
+        let d = b - a;
+        let e = d.hypot();
+        if !(e >= ROW_MIN_EDGE * spacing && e <= spacing * 1.0001) {
+            continue;
+        }
+        let height = ROW * e;
+        let p = a.midpoint(b) + Vec2::new(-d.y, d.x) * (side * height / e);
+        if grid.any_closer(loop_, p, ROW_MIN_CLEARANCE * height) {
+            continue;
+        }
+        let (ci, cj) = grid.index(p);
+        let crowded = (ci - 1..=ci + 1).any(|i| {
+            (cj - 1..=cj + 1).any(|j| {
+                kept.get(&(i, j))
+                    .is_some_and(|ps| ps.iter().any(|q| (*q - p).hypot() < ROW_MIN_GAP * e))
+            })
+        });
+        if crowded {
+            continue;
+        }
+        kept.entry((ci, cj)).or_default().push(p);
+        row.push(p);
+    }
+    row
+}
+
+/// Shortest boundary edge (in spacings) that gets a boundary-row apex.
+const ROW_MIN_EDGE: f64 = 0.3;
+/// An apex must be at least this fraction of its height from every boundary edge.
+const ROW_MIN_CLEARANCE: f64 = 0.8;
+/// An apex must be at least this fraction of its edge from every earlier apex.
+const ROW_MIN_GAP: f64 = 0.6;
 
 #[cfg(test)]
 mod tests {

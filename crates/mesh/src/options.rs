@@ -44,8 +44,13 @@ pub enum Interior {
     /// piece at least `clearance × spacing_mm` from the boundary, then the quality refinement;
     /// interior triangles are exactly equilateral and only a band along the boundary is graded.
     Lattice {
-        /// Clearance from the sampled boundary, in units of the spacing (≥ 0; about 0.5 suits).
+        /// Clearance from the sampled boundary, in units of the spacing (≥ 0; about 0.5 suits,
+        /// about 1.4 with `boundary_row`).
         clearance: f64,
+        /// Also put one vertex per boundary edge at the apex of the equilateral triangle erected
+        /// inwards on it (where it fits), so that the triangles on the fixed boundary can be
+        /// equilateral and the irregular transition to the lattice lies among free vertices.
+        boundary_row: bool,
     },
 }
 
@@ -97,7 +102,7 @@ impl MeshOptions {
                 self.min_angle_deg
             )));
         }
-        if let Interior::Lattice { clearance } = self.interior {
+        if let Interior::Lattice { clearance, .. } = self.interior {
             if !(clearance.is_finite() && clearance >= 0.0) {
                 return Err(MeshError::InvalidOptions(format!(
                     "lattice clearance must be a non-negative multiple of the spacing, got {clearance}"

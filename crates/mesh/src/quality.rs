@@ -59,6 +59,11 @@ pub fn triangle_signed_area(p: [Point; 3]) -> f64 {
     0.5 * (p[1] - p[0]).cross(p[2] - p[0])
 }
 
+/// Whether a loop is counter-clockwise (positive signed area).
+pub fn loop_is_ccw(loop_: &[Point]) -> bool {
+    unseam_geom::polygon_signed_area(loop_) > 0.0
+}
+
 /// Interior angle (degrees, in (0, 360)) of a counter-clockwise loop at vertex i.
 pub fn interior_angle_deg(loop_: &[Point], i: usize) -> f64 {
     let n = loop_.len();

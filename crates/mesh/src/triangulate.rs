@@ -12,7 +12,7 @@
 //! (they are reported by [`crate::quality`]). Spade can panic on a precision failure deep in its
 //! refinement; that is caught here and returned as an error rather than brought down on the user.
 
-use crate::lattice::lattice_points;
+use crate::lattice::{boundary_row, lattice_points};
 use crate::options::{Interior, MeshOptions};
 use kurbo::Point;
 use spade::handles::FixedFaceHandle;
@@ -50,7 +50,12 @@ pub(crate) fn triangulate_loop(
         return Err(LoopError::Spade(format!("a loop needs at least 3 points, got {n}")));
     }
     let mut vertices: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p.x, p.y)).collect();
-    if let Interior::Lattice { clearance } = opts.interior {
+    if let Interior::Lattice { clearance, boundary_row: row } = opts.interior {
+        if row {
+            vertices.extend(
+                boundary_row(points, opts.spacing_mm).iter().map(|p| Point2::new(p.x, p.y)),
+            );
+        }
         // After the loop, so the loop keeps indices 0..n; clear of the boundary, so no lattice
         // point coincides with or lies on a loop edge.
         let lattice = lattice_points(points, opts.spacing_mm, clearance * opts.spacing_mm);

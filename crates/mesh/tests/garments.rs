@@ -227,3 +227,59 @@ fn triangles_are_about_as_long_as_the_spacing() {
         assert!(mean > 0.7 * h && mean < 1.3 * h, "mean edge {mean} mm at h = {h} mm");
     }
 }
+
+/// The lattice interior on every GarmentCode garment at 30 mm, boundary ungraded: seam
+/// sides still correspond, every triangle is counter-clockwise, the mesh covers the sampled piece,
+/// and triangles with no boundary vertex are (up to refinement near the band) equilateral of side
+/// h — over 40 % of the area of triangles without boundary vertices is exact lattice triangles
+/// (the rest touches the boundary row or the refinement between row and lattice).
+#[test]
+fn lattice_interior_is_equilateral_and_seam_matched() {
+    use unseam_mesh::Interior;
+    for name in ["tshirt", "pants", "circle_skirt", "skirt_8_panels", "shirt_lapel"] {
+        let g = load(&root().join("tests/data/garmentcode").join(format!("{name}.json")));
+        for h in [30.0] {
+            let opts = MeshOptions {
+                spacing_mm: h,
+                min_samples_per_segment: 0,
+                grade_joints: false,
+                interior: Interior::Lattice { clearance: 1.4, boundary_row: true },
+                ..MeshOptions::default()
+            };
+            let m = match mesh_garment(&g, &opts) {
+                Ok(m) => m,
+                Err(e) => panic!("{name} {h}: {e}"),
+            };
+            for seam in &g.seams {
+                let a = side(&m.pieces[seam.a.piece], seam.a.segment);
+                let b = side(&m.pieces[seam.b.piece], seam.b.segment);
+                assert_eq!(a.len(), b.len(), "{name} {h}: seam counts");
+            }
+            let (mut inner, mut regular) = (0.0, 0.0);
+            for (pi, pm) in m.pieces.iter().enumerate() {
+                let nb = pm.boundary.len();
+                let mut area = 0.0;
+                for t in &pm.triangles {
+                    let p = t.map(|i| pm.vertices[i as usize]);
+                    let a = 0.5 * cross(p);
+                    assert!(a > 0.0, "{name} {h}: clockwise triangle");
+                    area += a;
+                    if t.iter().all(|&i| i as usize >= nb) {
+                        inner += a;
+                        let s: f64 = (0..3).map(|k| (p[k] - p[(k + 1) % 3]).hypot2()).sum();
+                        // MIPS = (σ1/σ2 + σ2/σ1)/2 onto the equilateral triangle.
+                        let mips = s / (4.0 * 3f64.sqrt() * a);
+                        let side_ok = (s / 3.0).sqrt() / h;
+                        if mips < 1.0002 && (side_ok - 1.0).abs() < 0.02 {
+                            regular += a;
+                        }
+                    }
+                }
+                let exact = m.stats.per_piece[pi].mesh_area_mm2;
+                assert!((area - exact).abs() < 1e-6 * exact, "{name} {h}: area");
+            }
+            println!("{name} {h}: {:.3} of the free-vertex area is lattice", regular / inner);
+            assert!(regular > 0.4 * inner, "{name} {h}: {regular} of {inner} mm² regular");
+        }
+    }
+}

@@ -101,7 +101,7 @@ pub fn piece(
         fixed[bv.vertex as usize] = true;
     }
     let distortion_meshed = distortions(&vertices, &triangles);
-    smooth(&mut vertices, &mut triangles, &fixed, opts.smoothing_iterations);
+    smooth(&mut vertices, &mut triangles, &fixed, opts.smoothing_iterations, opts.shape_iterations);
     let distortion_smoothed = distortions(&vertices, &triangles);
 
     // Seam tangents and loop positions of the boundary vertices.

@@ -53,16 +53,23 @@ pub struct SixfoldOptions {
     pub min_angle_deg: f64,
     /// The interior is an equilateral lattice of side spacing (one tile per triangle, conformal
     /// distortion 1) kept this many spacings clear of the boundary; the band between is a
-    /// constrained Delaunay refinement. Default 0.5.
+    /// constrained Delaunay refinement. Default 1.4 (with the boundary row at √3/2).
     pub lattice_clearance: f64,
+    /// One vertex per boundary edge at the apex of its inward equilateral triangle (see
+    /// [`unseam_mesh::Interior::Lattice`]). Default true.
+    pub boundary_row: bool,
     /// Rounds of Delaunay flips + Laplacian smoothing of the interior. Default 12; 0 keeps the
     /// quality mesh as it is.
     pub smoothing_iterations: usize,
+    /// Rounds of Delaunay flips + MIPS descent after the umbrella rounds: free vertices move to
+    /// make their triangles' shapes equilateral (the conformal distortion the print shows).
+    /// Default 10; 0 disables it.
+    pub shape_iterations: usize,
     /// Largest distance (mm) between a curved boundary and the polyline the fine patches follow.
     /// Default 0.01 mm.
     pub curve_tolerance_mm: f64,
     /// Stagger of the vertex row next to each seam, as a fraction of the local edge length.
-    /// Default 0.15; 0 disables it.
+    /// Default 0.1; 0 disables it.
     pub seam_stagger: f64,
     /// Re-mesh (up to [`MAX_CALIBRATION_ROUNDS`] times) with the spacing corrected until the
     /// area-weighted median tile is within 3 % of `tile_mm`. Default true.
@@ -75,10 +82,12 @@ impl Default for SixfoldOptions {
             spacing_factor: 1.0,
             min_samples_per_segment: None,
             min_angle_deg: 28.0,
-            lattice_clearance: 0.5,
+            lattice_clearance: 1.4,
+            boundary_row: true,
             smoothing_iterations: 12,
+            shape_iterations: 10,
             curve_tolerance_mm: 0.01,
-            seam_stagger: 0.15,
+            seam_stagger: 0.1,
             calibrate_scale: true,
         }
     }
@@ -245,7 +254,10 @@ pub fn sixfold(
         min_samples_per_segment: opts.min_samples_per_segment.unwrap_or(0),
         max_area_mm2: None,
         grade_joints: false,
-        interior: Interior::Lattice { clearance: opts.lattice_clearance },
+        interior: Interior::Lattice {
+            clearance: opts.lattice_clearance,
+            boundary_row: opts.boundary_row,
+        },
     };
     let mut mesh_ms = 0.0;
     let mut round = 0;

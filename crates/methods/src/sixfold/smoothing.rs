@@ -14,7 +14,7 @@
 //! which the triangulation crates do not offer.
 
 use std::collections::HashMap;
-use unseam_geom::{Orientation, Point, orient2d};
+use unseam_geom::{Orientation, Point, Vec2, orient2d};
 
 /// Vertex → incident triangles, in compressed rows.
 pub struct VertexTriangles {
@@ -147,17 +147,114 @@ pub fn laplacian_pass(
     largest
 }
 
-/// Flip and smooth for `iterations` rounds (stops early when nothing changes).
+/// The MIPS energy of the map of a counter-clockwise triangle (p, q, r) onto an equilateral one:
+/// (σ1/σ2 + σ2/σ1)/2 = (|p−q|² + |q−r|² + |r−p|²) / (4√3·A) ≥ 1, with equality exactly for
+/// equilateral triangles; +∞ when the triangle is degenerate or clockwise (a barrier against
+/// inversion). Returns the energy and its gradient with respect to p.
+fn mips_at(p: Point, q: Point, r: Point) -> (f64, Vec2) {
+    let area = 0.5 * (q - p).cross(r - p);
+    if !(area > 0.0) {
+        return (f64::INFINITY, Vec2::ZERO);
+    }
+    let s = (p - q).hypot2() + (q - r).hypot2() + (r - p).hypot2();
+    let k = 4.0 * 3f64.sqrt();
+    // ∂S/∂p = 2(p−q) + 2(p−r); ∂A/∂p = ½ (q.y − r.y, r.x − q.x).
+    let ds = (p - q) * 2.0 + (p - r) * 2.0;
+    let da = Vec2::new(0.5 * (q.y - r.y), 0.5 * (r.x - q.x));
+    (s / (k * area), (ds * area - da * s) / (k * area * area))
+}
+
+/// Energy and gradient at vertex v over its incident triangles.
+fn vertex_mips(vertices: &[Point], triangles: &[[u32; 3]], ring: &[u32], v: usize) -> (f64, Vec2) {
+    let mut e = 0.0;
+    let mut g = Vec2::ZERO;
+    for &t in ring {
+        let tri = triangles[t as usize];
+        let k = tri.iter().position(|&i| i as usize == v).unwrap_or(0);
+        let (q, r) = (vertices[tri[(k + 1) % 3] as usize], vertices[tri[(k + 2) % 3] as usize]);
+        let (ei, gi) = mips_at(vertices[v], q, r);
+        e += ei;
+        g += gi;
+    }
+    (e, g)
+}
+
+/// One Gauss–Seidel pass of MIPS descent over the free vertices: each moves downhill on the sum
+/// of its triangles' MIPS energies (a normalised gradient step of up to a quarter of its mean
+/// edge, halved until the energy drops and every incident triangle is counter-clockwise by the
+/// exact predicate). The umbrella operator makes neighbours' *positions* even; this makes the
+/// triangles' *shapes* equilateral, which is what the print sees (σ1/σ2). Returns the largest
+/// move (mm).
+pub fn mips_pass(
+    vertices: &mut [Point],
+    triangles: &[[u32; 3]],
+    fixed: &[bool],
+    adjacency: &VertexTriangles,
+) -> f64 {
+    let mut largest: f64 = 0.0;
+    for v in 0..vertices.len() {
+        if fixed[v] {
+            continue;
+        }
+        let ring = adjacency.of(v);
+        if ring.is_empty() {
+            continue;
+        }
+        let (e0, g) = vertex_mips(vertices, triangles, ring, v);
+        let gl = g.hypot();
+        if !(e0.is_finite() && gl > 0.0) {
+            continue;
+        }
+        let mut edge = 0.0;
+        for &t in ring {
+            let tri = triangles[t as usize];
+            let k = tri.iter().position(|&i| i as usize == v).unwrap_or(0);
+            edge += (vertices[tri[(k + 1) % 3] as usize] - vertices[v]).hypot();
+        }
+        let edge = edge / ring.len() as f64;
+        let old = vertices[v];
+        let dir = -g / gl;
+        let mut step = 0.25 * edge;
+        for _ in 0..10 {
+            vertices[v] = old + dir * step;
+            let (e1, _) = vertex_mips(vertices, triangles, ring, v);
+            let valid = e1 < e0
+                && ring.iter().all(|&t| {
+                    let [a, b, c] = triangles[t as usize].map(|i| vertices[i as usize]);
+                    orient2d(a, b, c) == Orientation::Left
+                });
+            if valid {
+                largest = largest.max(step);
+                break;
+            }
+            vertices[v] = old;
+            step *= 0.5;
+        }
+    }
+    largest
+}
+
+/// Flip and smooth: `iterations` rounds of flips + umbrella passes, then `shape_iterations`
+/// rounds of flips + MIPS passes (each stage stops early when nothing changes).
 pub fn smooth(
     vertices: &mut [Point],
     triangles: &mut [[u32; 3]],
     fixed: &[bool],
     iterations: usize,
+    shape_iterations: usize,
 ) {
     for _ in 0..iterations {
         let flips = flip_pass(vertices, triangles);
         let adjacency = VertexTriangles::new(vertices.len(), triangles);
         let moved = laplacian_pass(vertices, triangles, fixed, &adjacency);
+        if flips == 0 && moved < 1e-6 {
+            break;
+        }
+    }
+    for _ in 0..shape_iterations {
+        let flips = flip_pass(vertices, triangles);
+        let adjacency = VertexTriangles::new(vertices.len(), triangles);
+        let moved = mips_pass(vertices, triangles, fixed, &adjacency);
         if flips == 0 && moved < 1e-6 {
             break;
         }
@@ -216,7 +313,7 @@ mod tests {
             let [a, b, c] = t.map(|i| vertices[i as usize]);
             orient2d(a, b, c) == Orientation::Left
         }));
-        smooth(&mut vertices, &mut triangles, &fixed, 50);
+        smooth(&mut vertices, &mut triangles, &fixed, 50, 0);
         for t in &triangles {
             let [a, b, c] = t.map(|i| vertices[i as usize]);
             assert_eq!(orient2d(a, b, c), Orientation::Left);
