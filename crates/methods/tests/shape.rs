@@ -91,7 +91,7 @@ fn cell(g: &Garment, p: &unseam_param::Parameterization, grp: &Group) -> Cell {
 /// ≈1, 5, 20 tiles across, the transfer variant, `--seams fixed` and the naive baseline, all
 /// judged by `unseam_metrics::evaluate`.
 #[test]
-#[ignore = "prints the measurement table of docs/shape.md (about a minute in --release)"]
+#[ignore = "prints the measurement table of docs/shape.md (minutes in --release: 1 tile across is slow)"]
 fn measurement_table() {
     println!(
         "| garment | group | tiles | C0 mm | flips (harmonic→final) | corners bnd→harm→final | C1 transfer / fixed / naive | conformal p95 transfer / fixed / naive | scale p05–p95 transfer / fixed / naive | flips fixed | rotation | translation | harmonic | untangle |"
@@ -298,55 +298,67 @@ fn refuses_groups_without_fourfold_rotations() {
     assert!(msg.contains("p4, p4m, p4g") && msg.contains("sixfold"), "{msg}");
 }
 
-/// On every shared garment with every 4-fold group at ~5 tiles across: every seam continuous to
-/// 0.01 mm (modulo the group, measured independently), both integer stages exact, and the
-/// transfer variant's C1 jump below the fixed variant's. Folds are either absent or the method
-/// fails with a typed error (checked by the default options).
+/// On every shared garment at ~5 and ~20 tiles across (p4g, plus p4 on shirt_lapel whose
+/// right-to-wrong collar seams p4 cannot join): default options succeed, i.e. no folded triangle
+/// is left (counted again by `unseam_metrics::evaluate`); every used seam is continuous to 0.01 mm
+/// modulo the group; both integer stages are exact; untangling does not add corner convexity
+/// flips; and the transfer variant's C1 jump is below the fixed variant's. (Results under p4, p4m
+/// and p4g are identical on garments without right-to-wrong seams — see docs/shape.md.)
 #[test]
-fn seams_are_continuous_on_every_garment_and_group() {
+fn no_folds_and_continuous_seams_on_every_garment() {
     for name in GARMENTS {
         let g = garment(name);
-        let tile = tile_for(&g, 5.0);
-        for group in [GroupName::P4, GroupName::P4m, GroupName::P4g] {
+        let mesh =
+            mesh_garment(&g, &MeshOptions::default()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let groups: &[GroupName] = if name == "shirt_lapel" {
+            &[GroupName::P4g, GroupName::P4]
+        } else {
+            &[GroupName::P4g]
+        };
+        for &group in groups {
             let grp = Group::new(group);
-            let measure = |seams| {
-                let opts = ShapeOptions { seams, allow_folds: true, ..ShapeOptions::default() };
-                let r =
-                    shape(&g, &grp, tile, &opts).unwrap_or_else(|e| panic!("{name} {group}: {e}"));
+            for tiles in [5.0, 20.0] {
+                let tile = tile_for(&g, tiles);
+                let r = shape_on_mesh(&g, &mesh, &grp, tile, &ShapeOptions::default())
+                    .unwrap_or_else(|e| panic!("{name} {group} {tiles}: {e}"));
                 let m = unseam_metrics::evaluate(&g, &r.parameterization, &grp);
-                (r, m)
-            };
-            let (r, m) = measure(SeamMode::Transfer);
-            let (_, fixed) = measure(SeamMode::Fixed);
-            assert_eq!(r.report.rotation.solver, Solver::Exact, "{name} {group}");
-            assert_eq!(r.report.translation.solver, Solver::Exact, "{name} {group}");
-            let unmatched: Vec<String> =
-                r.report.unmatched_seams.iter().map(|u| format!("{}~{}", u.a, u.b)).collect();
-            for s in &m.seams {
-                if unmatched.contains(&s.name) {
-                    continue;
-                }
+                let at = format!("{name} {group} {tiles} tiles");
+                assert_eq!(r.report.folds_final, 0, "{at}");
+                assert_eq!(m.overall.flipped + m.overall.degenerate, 0, "{at}");
+                assert_eq!(r.report.rotation.solver, Solver::Exact, "{at}");
+                assert_eq!(r.report.translation.solver, Solver::Exact, "{at}");
                 assert!(
-                    s.c0_max_mm <= 0.01,
-                    "{name} {group}: seam {} C0 {} mm",
-                    s.name,
-                    s.c0_max_mm
+                    r.report.corner_violations_final <= r.report.corner_violations_harmonic,
+                    "{at}: corners {} → {}",
+                    r.report.corner_violations_harmonic,
+                    r.report.corner_violations_final
                 );
-            }
-            if group == GroupName::P4 && name == "shirt_lapel" {
-                assert_eq!(unmatched.len(), 4, "the 4 right-to-wrong collar seams are reported");
-            } else {
-                assert!(unmatched.is_empty(), "{name} {group}: {unmatched:?}");
-            }
-            assert!(
-                m.overall.c1_mean < fixed.overall.c1_mean,
-                "{name} {group}: C1 with transfer {} not below fixed {}",
-                m.overall.c1_mean,
-                fixed.overall.c1_mean
-            );
-            match shape(&g, &grp, tile, &ShapeOptions::default()) {
-                Ok(ok) => assert_eq!(ok.report.folds_final, 0),
-                Err(e) => assert!(e.to_string().contains("folds"), "{name} {group}: {e}"),
+                let unmatched: Vec<String> =
+                    r.report.unmatched_seams.iter().map(|u| format!("{}~{}", u.a, u.b)).collect();
+                if group == GroupName::P4 {
+                    assert_eq!(unmatched.len(), 4, "{at}: the 4 right-to-wrong collar seams");
+                } else {
+                    assert!(unmatched.is_empty(), "{at}: {unmatched:?}");
+                }
+                for s in m.seams.iter().filter(|s| !unmatched.contains(&s.name)) {
+                    assert!(s.c0_max_mm <= 0.01, "{at}: seam {} C0 {} mm", s.name, s.c0_max_mm);
+                }
+                if tiles == 5.0 && group == GroupName::P4g {
+                    let opts = ShapeOptions {
+                        seams: SeamMode::Fixed,
+                        allow_folds: true,
+                        ..Default::default()
+                    };
+                    let fixed = shape_on_mesh(&g, &mesh, &grp, tile, &opts)
+                        .unwrap_or_else(|e| panic!("{at} fixed: {e}"));
+                    let mf = unseam_metrics::evaluate(&g, &fixed.parameterization, &grp);
+                    assert!(
+                        m.overall.c1_mean < mf.overall.c1_mean,
+                        "{at}: C1 with transfer {} not below fixed {}",
+                        m.overall.c1_mean,
+                        mf.overall.c1_mean
+                    );
+                }
             }
         }
     }

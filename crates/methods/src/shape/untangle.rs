@@ -45,6 +45,9 @@ pub const MAX_START_EPS: f64 = 0.2;
 /// Largest factor by which ε may stay from one outer round to the next (the paper's rule alone
 /// shrinks ε by only ~5% per round while a triangle is badly inverted).
 pub const EPS_DECAY: f64 = 0.8;
+/// Quasi-Newton iterations allowed per call, over all regions: bounds the time spent on maps that
+/// cannot be untangled (the method then fails with `ShapeError::Folded`).
+pub const MAX_ITERATIONS: usize = 4000;
 /// Extra outer rounds after the map is fold-free, spent lowering distortion with ε → 0.
 pub const POLISH_ROUNDS: usize = 2;
 
@@ -204,8 +207,9 @@ pub fn untangle(pieces: &[UntanglePiece<'_>], x: &mut [Point], tile_mm: f64) -> 
         return rounds;
     }
     let adj = unknown_graph(pieces, x.len());
+    let mut budget = MAX_ITERATIONS;
     for round in 0..=LOCAL_ROUNDS {
-        if count == 0 {
+        if count == 0 || budget == 0 {
             break;
         }
         let start = Instant::now();
@@ -215,7 +219,8 @@ pub fn untangle(pieces: &[UntanglePiece<'_>], x: &mut [Point], tile_mm: f64) -> 
             None => vec![true; x.len()],
         };
         let (outer_rounds, iterations, unknowns, triangles) =
-            relax_region(pieces, x, &free, tile_mm);
+            relax_region(pieces, x, &free, tile_mm, budget);
+        budget = budget.saturating_sub(iterations);
         (count, folds) = fold_count(pieces, x);
         rounds.push(UntangleRound {
             rings,
@@ -272,6 +277,7 @@ fn relax_region(
     x: &mut [Point],
     free: &[bool],
     tile_mm: f64,
+    budget: usize,
 ) -> (usize, usize, usize, usize) {
     let mut local = vec![usize::MAX; x.len()];
     let mut global = Vec::new();
@@ -328,24 +334,21 @@ fn relax_region(
         return (0, 0, global.len(), 0);
     }
     let mut best: Option<(usize, Vec<f64>)> = None;
-    while outer < OUTER_ROUNDS {
+    while outer < OUTER_ROUNDS && iterations < budget {
         outer += 1;
         let (e_prev, _) = energy(&terms, &y, &mut grad, eps);
         let run = minimize(
             &mut y,
             |y, g| energy(&terms, y, g, eps).0,
-            LbfgsOptions { max_iterations: 300, relative_decrease: 1e-10, ..Default::default() },
+            LbfgsOptions {
+                max_iterations: 300.min(budget - iterations),
+                relative_decrease: 1e-10,
+                ..Default::default()
+            },
         );
         iterations += run.iterations;
         let (e, dmin) = energy(&terms, &y, &mut grad, eps);
         write(&y, x);
-        if std::env::var("UNTANGLE_DEBUG").is_ok() {
-            eprintln!(
-                "outer {outer} eps {eps:.3e} E {e:.6} dmin {dmin:.3e} it {} folds {}",
-                run.iterations,
-                fold_count(pieces, x).0
-            );
-        }
         let folds = fold_count(pieces, x).0;
         if best.as_ref().is_none_or(|b| folds <= b.0) {
             best = Some((folds, y.clone()));
@@ -369,4 +372,56 @@ fn relax_region(
         }
     }
     (outer, iterations, global.len(), terms.len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use unseam_mesh::BoundaryVertex;
+
+    /// A fan around one interior vertex whose start lies outside the fixed square boundary (so
+    /// half the fan folds), plus a second piece sharing that unknown through a quarter turn:
+    /// untangling must leave no folded triangle in either piece and keep the two sides equal.
+    #[test]
+    fn untangles_a_folded_fan_with_a_shared_unknown() {
+        let ring: Vec<Point> =
+            [(0., 0.), (1., 0.), (2., 0.), (2., 1.), (2., 2.), (1., 2.), (0., 2.), (0., 1.)]
+                .iter()
+                .map(|&(x, y)| Point::new(10.0 * x, 10.0 * y))
+                .collect();
+        let mut vertices = ring.clone();
+        vertices.push(Point::new(10.0, 10.0));
+        let triangles: Vec<[u32; 3]> = (0..8u32).map(|i| [8, i, (i + 1) % 8]).collect();
+        let boundary = (0..8u32)
+            .map(|i| BoundaryVertex {
+                vertex: i,
+                segment: (i / 2) as usize,
+                s: f64::from(i % 2) * 0.5,
+            })
+            .collect();
+        let mesh = PieceMesh { vertices, triangles, boundary };
+        let tile = 10.0;
+        let fixed = |t: &super::super::transfer::Transfer| -> Vec<Role> {
+            let mut r: Vec<Role> = ring
+                .iter()
+                .map(|p| Role::Fixed(t.apply((p.to_vec2() / tile).to_point())))
+                .collect();
+            r.push(Role::Unknown { index: 0, map: *t });
+            r
+        };
+        let id = super::super::transfer::Transfer::IDENTITY;
+        let quarter = super::super::transfer::Transfer {
+            quarter_turns: 1,
+            reflect: false,
+            translation: Vec2::new(3.0, 0.0),
+        };
+        let (ra, rb) = (fixed(&id), fixed(&quarter.inverse()));
+        let pieces =
+            [UntanglePiece { mesh: &mesh, roles: &ra }, UntanglePiece { mesh: &mesh, roles: &rb }];
+        let mut x = vec![Point::new(2.6, 1.4)];
+        assert!(fold_count(&pieces, &x).0 > 0);
+        let rounds = untangle(&pieces, &mut x, tile);
+        assert_eq!(fold_count(&pieces, &x).0, 0, "{rounds:?} {x:?}");
+        assert!((x[0] - Point::new(1.0, 1.0)).hypot() < 0.2, "{x:?}");
+    }
 }
