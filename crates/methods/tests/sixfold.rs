@@ -213,3 +213,68 @@ fn the_thesis_scale_control_min_samples_per_segment() {
     }
     assert!(counts[0] < counts[1] && counts[1] < counts[2], "{counts:?}");
 }
+
+/// The before/after figures of docs/sixfold.md: the tshirt's left back torso at 60 mm, coarse
+/// triangles (fine patches drawn as their output triangles) with seam staggering off and at the
+/// default, written as SVG into target/sixfold-figures (converted to PNG for the docs with
+/// `convert -density 150 x.svg x.png`).
+#[test]
+#[ignore = "writes figures; run with --ignored"]
+fn seam_grading_figures() {
+    let g = garment("tshirt");
+    let group = Group::new(GroupName::P6m);
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/sixfold-figures");
+    std::fs::create_dir_all(&dir).expect("figure folder");
+    for (label, stagger) in [("before", 0.0), ("after", SixfoldOptions::default().seam_stagger)] {
+        let opts = SixfoldOptions { seam_stagger: stagger, ..SixfoldOptions::default() };
+        let r = sixfold(&g, &group, 60.0, &opts).map_err(|e| e.to_string()).expect("runs");
+        let pi = g.pieces.iter().position(|p| p.name == "left_btorso").expect("piece");
+        let pp = &r.parameterization.pieces[pi];
+        let (mut lo, mut hi) = (pp.vertices[0], pp.vertices[0]);
+        for p in &pp.vertices {
+            lo = unseam_geom::Point::new(lo.x.min(p.x), lo.y.min(p.y));
+            hi = unseam_geom::Point::new(hi.x.max(p.x), hi.y.max(p.y));
+        }
+        let (w, h) = (hi.x - lo.x + 20.0, hi.y - lo.y + 20.0);
+        let mut svg = format!(
+            "<svg xmlns='http://www.w3.org/2000/svg' width='{w:.0}' height='{h:.0}' viewBox='0 0 {w:.1} {h:.1}'>\
+             <rect width='100%' height='100%' fill='white'/>"
+        );
+        let xy = |p: unseam_geom::Point| (p.x - lo.x + 10.0, hi.y - p.y + 10.0);
+        for t in &pp.triangles {
+            let pts: Vec<String> = t
+                .iter()
+                .map(|&i| {
+                    let (x, y) = xy(pp.vertices[i as usize]);
+                    format!("{x:.2},{y:.2}")
+                })
+                .collect();
+            svg += &format!(
+                "<polygon points='{}' fill='#f4eefc' stroke='#5b3f99' stroke-width='0.6'/>",
+                pts.join(" ")
+            );
+        }
+        // Seam segments in red.
+        for (si, seg) in g.pieces[pi].boundary.iter().enumerate() {
+            if g.seam_of(unseam_garment::SegmentRef { piece: pi, segment: si }).is_none() {
+                continue;
+            }
+            let pts: Vec<String> = (0..=64)
+                .map(|k| {
+                    let (x, y) = xy(seg.curve.eval(k as f64 / 64.0));
+                    format!("{x:.2},{y:.2}")
+                })
+                .collect();
+            svg += &format!(
+                "<polyline points='{}' fill='none' stroke='#d62728' stroke-width='2'/>",
+                pts.join(" ")
+            );
+        }
+        svg += &format!(
+            "<text x='12' y='22' font-family='sans-serif' font-size='14'>stagger {stagger}: \
+             {:.3} of seam-adjacent interior edges parallel to the seam</text></svg>",
+            r.stats.seam_alignment_after
+        );
+        std::fs::write(dir.join(format!("sixfold-seam-{label}.svg")), svg).expect("write svg");
+    }
+}

@@ -191,7 +191,7 @@ pub enum SixfoldError {
 }
 
 /// Re-meshing rounds that correct the spacing towards the nominal tile size.
-pub const MAX_CALIBRATION_ROUNDS: usize = 3;
+pub const MAX_CALIBRATION_ROUNDS: usize = 5;
 
 /// Area-weighted median over all triangles of the print scale a triangle gets as one tile:
 /// an equilateral lattice triangle has area √3/4 pattern units², so a mm triangle of area A has
@@ -204,6 +204,27 @@ fn median_scale(pieces: &[PieceMesh], tile_mm: f64) -> f64 {
                 let [a, b, c] = t.map(|i| pm.vertices[i as usize]);
                 let area = 0.5 * (b - a).cross(c - a);
                 ((3f64.sqrt() / 4.0 / area.max(f64::MIN_POSITIVE)).sqrt() * tile_mm, area)
+            })
+        })
+        .collect();
+    if values.is_empty() {
+        return 1.0;
+    }
+    assemble::weighted_percentile(&mut values, 0.5)
+}
+
+/// Area-weighted median print scale of a parameterization's triangles: a triangle of mm area A
+/// whose pattern triangle has area A_uv (lattice units²) prints the tile at √(A_uv / A) · tile_mm
+/// of nominal.
+fn output_median_scale(pieces: &[PieceParam], tile_mm: f64) -> f64 {
+    let mut values: Vec<(f64, f64)> = pieces
+        .iter()
+        .flat_map(|pp| {
+            pp.triangles.iter().zip(&pp.uv).map(|(t, uv)| {
+                let [a, b, c] = t.map(|i| pp.vertices[i as usize]);
+                let area = 0.5 * (b - a).cross(c - a);
+                let area_uv = 0.5 * (uv[1] - uv[0]).cross(uv[2] - uv[0]);
+                ((area_uv.abs() / area.max(f64::MIN_POSITIVE)).sqrt() * tile_mm, area.max(0.0))
             })
         })
         .collect();
@@ -262,6 +283,7 @@ pub fn sixfold(
     let mut mesh_ms = 0.0;
     let mut round = 0;
     let mut calibration = 0;
+    let mut best: Option<(f64, SixfoldResult)> = None;
     loop {
         let t = Instant::now();
         let mesh = mesh_garment(garment, &mesh_opts)?;
@@ -278,7 +300,21 @@ pub fn sixfold(
             continue;
         }
         match sixfold_on_mesh(garment, &mesh.pieces, group, tile_mm, opts) {
-            Ok(mut result) => {
+            Ok(result) => {
+                // Smoothing and the boundary row move triangle sizes: calibrate on the output too.
+                // On pieces a few tiles wide the scale jumps with the spacing (whole rows of the
+                // lattice appear or vanish), so the step is damped and the best round is kept.
+                let scale = output_median_scale(&result.parameterization.pieces, tile_mm);
+                let error = (scale - 1.0).abs();
+                if best.as_ref().is_none_or(|(e, _)| error < *e) {
+                    best = Some((error, result));
+                }
+                if opts.calibrate_scale && calibration < MAX_CALIBRATION_ROUNDS && error > 0.03 {
+                    mesh_opts.spacing_mm *= scale.sqrt();
+                    calibration += 1;
+                    continue;
+                }
+                let Some((_, mut result)) = best.take() else { continue };
                 result.stats.boundary_rounds = round;
                 result.stats.timings.mesh_ms = mesh_ms;
                 result.stats.timings.total_ms = start.elapsed().as_secs_f64() * 1e3;
