@@ -214,9 +214,9 @@ fn the_thesis_scale_control_min_samples_per_segment() {
     assert!(counts[0] < counts[1] && counts[1] < counts[2], "{counts:?}");
 }
 
-/// The before/after figures of docs/sixfold.md: the tshirt's left back torso at 60 mm, coarse
-/// triangles (fine patches drawn as their output triangles) with seam staggering off and at the
-/// default, written as SVG into target/sixfold-figures (converted to PNG for the docs with
+/// The before/after figures of docs/sixfold.md: the tshirt's left back torso at 60 mm, output
+/// triangles (fine harmonic patches along curves included) with seam staggering off and at the
+/// default, with the measured alignment, written as SVG into target/sixfold-figures (converted to PNG for the docs with
 /// `convert -density 150 x.svg x.png`).
 #[test]
 #[ignore = "writes figures; run with --ignored"]
@@ -254,25 +254,9 @@ fn seam_grading_figures() {
                 pts.join(" ")
             );
         }
-        // Seam segments in red.
-        for (si, seg) in g.pieces[pi].boundary.iter().enumerate() {
-            if g.seam_of(unseam_garment::SegmentRef { piece: pi, segment: si }).is_none() {
-                continue;
-            }
-            let pts: Vec<String> = (0..=64)
-                .map(|k| {
-                    let (x, y) = xy(seg.curve.eval(k as f64 / 64.0));
-                    format!("{x:.2},{y:.2}")
-                })
-                .collect();
-            svg += &format!(
-                "<polyline points='{}' fill='none' stroke='#d62728' stroke-width='2'/>",
-                pts.join(" ")
-            );
-        }
         svg += &format!(
-            "<text x='12' y='22' font-family='sans-serif' font-size='14'>stagger {stagger}: \
-             {:.3} of seam-adjacent interior edges parallel to the seam</text></svg>",
+            "<text x='12' y='22' font-family='sans-serif' font-size='12'>stagger {stagger}: \
+             alignment {:.3}</text></svg>",
             r.stats.seam_alignment_after
         );
         std::fs::write(dir.join(format!("sixfold-seam-{label}.svg")), svg).expect("write svg");
