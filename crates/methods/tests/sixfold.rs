@@ -50,7 +50,7 @@ fn measure(name: &str, group: GroupName, tile_mm: f64) -> (String, Vec<String>) 
         }
     }
     let scale = o.scale.as_ref().map_or(f64::NAN, |d| d.median);
-    if !((scale - 1.0).abs() <= 0.1) {
+    if scale.is_nan() || (scale - 1.0).abs() > 0.1 {
         failures.push(format!("{label}: scale median {scale}"));
     }
     let conformal = o.conformal.as_ref().map_or(f64::NAN, |d| d.p95);

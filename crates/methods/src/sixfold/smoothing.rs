@@ -153,7 +153,7 @@ pub fn laplacian_pass(
 /// inversion). Returns the energy and its gradient with respect to p.
 fn mips_at(p: Point, q: Point, r: Point) -> (f64, Vec2) {
     let area = 0.5 * (q - p).cross(r - p);
-    if !(area > 0.0) {
+    if area.is_nan() || area <= 0.0 {
         return (f64::INFINITY, Vec2::ZERO);
     }
     let s = (p - q).hypot2() + (q - r).hypot2() + (r - p).hypot2();
