@@ -16,7 +16,10 @@
 //! unrelated print, so the nearer normal's map is taken instead.
 //!
 //! Nearest-edge queries use a uniform grid of cells about the allowance in size, each listing the
-//! boundary edges within reach, so a query costs a few edges, never a scan of the boundary.
+//! boundary edges within reach, so a query costs a few edges, never a scan of the boundary. The
+//! rasterizer does not query per pixel: it scans whole rows ([`crate::allowance_rows`]), each
+//! candidate edge visiting only the pixels of the row within its reach; both give the same
+//! nearest edge (same candidates, same arithmetic, same tie rule).
 
 use crate::frame::PieceFrame;
 use crate::prepared::{RasterTriangle, UvMap};
@@ -84,12 +87,15 @@ pub struct BoundaryEdges {
     pub edges: Vec<BoundaryEdge>,
     /// Loops as lists of edge indices, each starting at its lowest edge index.
     pub loops: Vec<Vec<u32>>,
-    cell_px: f64,
+    pub(crate) cell_px: f64,
     cols: u32,
     rows: u32,
     cell_start: Vec<u32>,
     cell_edges: Vec<u32>,
-    reach_px: f64,
+    /// Per grid row of cells, the edges whose reach box touches it (increasing edge order):
+    /// the candidates of a row scan (`crate::allowance_rows`).
+    pub(crate) row_edges: Vec<Vec<u32>>,
+    pub(crate) reach_px: f64,
 }
 
 impl BoundaryEdges {
@@ -233,7 +239,24 @@ impl BoundaryEdges {
                 }
             }
         }
-        BoundaryEdges { edges, loops, cell_px, cols, rows, cell_start, cell_edges, reach_px }
+        let mut row_edges = vec![Vec::new(); rows as usize];
+        for (k, e) in edges.iter().enumerate() {
+            let (_, _, y0, y1) = cell_range(e);
+            for list in &mut row_edges[y0 as usize..=y1 as usize] {
+                list.push(k as u32);
+            }
+        }
+        BoundaryEdges {
+            edges,
+            loops,
+            cell_px,
+            cols,
+            rows,
+            cell_start,
+            cell_edges,
+            row_edges,
+            reach_px,
+        }
     }
 
     /// The nearest boundary point to `p` if it is within the reach (ties: lowest edge index).

@@ -10,6 +10,7 @@
 //! (unseam_param) and a [`Tile`](unseam_wallpaper::Tile) sampler.
 
 mod allowance;
+mod allowance_rows;
 mod canvas;
 mod error;
 mod font;

@@ -18,15 +18,15 @@
 //! memory holds `2 × threads` bands (4 bytes of triangle index + 4 of colour per pixel) however
 //! large the image is.
 
+use crate::allowance::Nearest;
+use crate::allowance_rows::{NONE as NONE_EDGE, RowNearest};
 use crate::error::RenderError;
 use crate::marks::PieceMarks;
-use crate::prepared::{PreparedPiece, RasterTriangle};
+use crate::prepared::{PreparedPiece, RasterTriangle, UvMap};
 use kurbo::Point;
 use rayon::prelude::*;
 use unseam_geom::{Orientation, orient2d};
 use unseam_wallpaper::Tile;
-
-const NONE: u32 = u32::MAX;
 
 /// What a rasterization did.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -71,39 +71,46 @@ fn covers(a: Point, b: Point, p: Point) -> bool {
     }
 }
 
-/// Call `cover(k)` for every pixel of rows `y0 .. y0 + h` (`w` wide; k = index within the band)
-/// whose centre triangle `tri` covers under the fill rule.
-fn for_each_covered(
+/// Call `span(r, lo, hi)` for every row `y0 + r` of the band (`h` rows, `w` wide) with the
+/// pixels `lo .. hi` whose centres triangle `tri` covers under the fill rule. A triangle is
+/// convex and the rule is a half-open side test per edge, so the covered pixels of a row are one
+/// run: only its two ends need the exact test.
+fn for_each_span(
     tri: &RasterTriangle,
     w: usize,
     y0: u32,
     h: usize,
-    mut cover: impl FnMut(usize),
+    mut span: impl FnMut(usize, usize, usize),
 ) {
     let [c0, c1, c2] = tri.corners;
     let x_lo = c0.x.min(c1.x).min(c2.x);
     let x_hi = c0.x.max(c1.x).max(c2.x);
     let y_lo = c0.y.min(c1.y).min(c2.y);
     let y_hi = c0.y.max(c1.y).max(c2.y);
-    let i0 = (x_lo - 0.5).ceil().max(0.0) as usize;
+    let i0 = (x_lo - 0.5).ceil().max(0.0) as i64;
     let i1 = ((x_hi - 0.5).floor() as i64).min(w as i64 - 1);
     let j0 = ((y_lo - 0.5).ceil() as i64).max(y0 as i64);
     let j1 = ((y_hi - 0.5).floor() as i64).min(y0 as i64 + h as i64 - 1);
-    if i1 < i0 as i64 || j1 < j0 {
+    if i1 < i0 || j1 < j0 {
         return;
     }
     let edges = [(c0, c1), (c1, c2), (c2, c0)];
+    // Per edge, the row crossing x(py) = a.x + (py − a.y)·kx, kx set up once per triangle.
+    let slope = edges.map(|(a, b)| {
+        let dy = b.y - a.y;
+        if dy == 0.0 { 0.0 } else { (b.x - a.x) / dy }
+    });
     for j in j0..=j1 {
-        let row = (j as usize - y0 as usize) * w;
+        let r = (j - y0 as i64) as usize;
         let py = j as f64 + 0.5;
-        let exact = |i: usize| {
+        let exact = |i: i64| {
             let p = Point::new(i as f64 + 0.5, py);
             covers(c0, c1, p) && covers(c1, c2, p) && covers(c2, c0, p)
         };
         // The row's span: each edge bounds x on one side where the row crosses its line.
         let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
         let mut tie_row = false;
-        for (a, b) in edges {
+        for (k, &(a, b)) in edges.iter().enumerate() {
             let dy = b.y - a.y;
             if dy == 0.0 {
                 tie_row |= py == a.y;
@@ -112,31 +119,38 @@ fn for_each_covered(
                 }
                 continue;
             }
-            let x0 = a.x + (b.x - a.x) * (py - a.y) / dy;
+            let x0 = a.x + (py - a.y) * slope[k];
             if dy < 0.0 { lo = lo.max(x0) } else { hi = hi.min(x0) }
         }
-        if tie_row {
-            for i in i0..=i1 as usize {
-                if exact(i) {
-                    cover(row + i);
-                }
+        let (first, last) = if tie_row {
+            // A horizontal edge on the row's centre line: decide every pixel exactly.
+            let first = (i0..=i1).find(|&i| exact(i));
+            let last = (i0..=i1).rev().find(|&i| exact(i));
+            match (first, last) {
+                (Some(f), Some(l)) => (f, l),
+                _ => continue,
             }
-            continue;
-        }
-        if lo > hi + 2.0 {
-            continue;
-        }
-        // Centres more than a pixel inside both ends are inside by far more than any
-        // rounding of x0; the ones near the ends get the exact test.
-        let s_lo = ((lo - 0.5).ceil() as i64).max(i0 as i64);
-        let s_hi = ((hi - 0.5).floor() as i64).min(i1);
-        for i in (s_lo - 1).max(i0 as i64)..=(s_hi + 1).min(i1) {
-            let i = i as usize;
-            let near_end = (i as i64) <= s_lo + 1 || (i as i64) >= s_hi - 1;
-            if !near_end || exact(i) {
-                cover(row + i);
+        } else {
+            if lo > hi + 2.0 {
+                continue;
             }
-        }
+            // Centres more than a pixel inside both ends are inside by far more than any
+            // rounding of x0; the ones near the ends get the exact test.
+            let s_lo = ((lo - 0.5).ceil() as i64).max(i0);
+            let s_hi = ((hi - 0.5).floor() as i64).min(i1);
+            let (a, b) = ((s_lo - 1).max(i0), (s_hi + 1).min(i1));
+            if b < a {
+                continue;
+            }
+            let inner = |i: i64| i > s_lo + 1 && i < s_hi - 1;
+            let first = (a..=b).find(|&i| inner(i) || exact(i));
+            let last = (a..=b).rev().find(|&i| inner(i) || exact(i));
+            match (first, last) {
+                (Some(f), Some(l)) => (f, l),
+                _ => continue,
+            }
+        };
+        span(r, first as usize, last as usize + 1);
     }
 }
 
@@ -150,15 +164,84 @@ pub fn coverage_counts(piece: &PreparedPiece) -> Vec<u8> {
         let h = piece.band_rows.min(piece.frame.height_px - y0) as usize;
         let base = y0 as usize * w;
         for &t in bin {
-            for_each_covered(&piece.triangles[t as usize], w, y0, h, |k| {
-                counts[base + k] = counts[base + k].saturating_add(1)
+            for_each_span(&piece.triangles[t as usize], w, y0, h, |r, lo, hi| {
+                for c in &mut counts[base + r * w + lo..base + r * w + hi] {
+                    *c = c.saturating_add(1);
+                }
             });
         }
     }
     counts
 }
 
-/// Render band `band` (rows `band·band_rows ..`) into RGBA8 straight-alpha bytes.
+/// Sample a run of pixels of the row at height `py`, from column `x0`, under one affine map:
+/// pixel x0 + k gets the pattern point p0 + k·dx (p0 = the map at the run's first centre, per
+/// coordinate, the run contract of the sampler), the map's columns as the footprint, alpha 255
+/// (the print is opaque inside the cut piece whatever the tile's alpha).
+#[inline]
+fn sample_run(tile: &Tile, m: &UvMap, x0: usize, py: f64, out: &mut [[u8; 4]]) {
+    let p0 = m.at(Point::new(x0 as f64 + 0.5, py));
+    for (k, o) in out.iter_mut().enumerate() {
+        let kf = k as f64;
+        let p = Point::new(p0.x + m.dx.x * kf, p0.y + m.dx.y * kf);
+        let c = tile.sample(p, m.dx, m.dy);
+        *o = [c[0], c[1], c[2], 255];
+    }
+}
+
+/// Colour the allowance pixels of one row from its nearest-edge scan: the cut-line rim, runs of
+/// pixels nearest to the inside of one edge (that edge's map, one sampler run), and corner pixels
+/// (the blended map, one by one). Returns how many pixels it coloured.
+fn allowance_row(
+    piece: &PreparedPiece,
+    tile: &Tile,
+    near: &RowNearest,
+    cut_from_sq: f64,
+    py: f64,
+    row: &mut [[u8; 4]],
+) -> u64 {
+    let w = row.len();
+    let b = &near.best;
+    let edge_run = |i: usize, e: u32| {
+        b[i].edge == e && b[i].t > 0.0 && b[i].t < 1.0 && b[i].dist_sq < cut_from_sq
+    };
+    let mut count = 0;
+    let mut i = 0;
+    while i < w {
+        let e = b[i].edge;
+        if e == NONE_EDGE {
+            i += 1;
+            continue;
+        }
+        if b[i].dist_sq >= cut_from_sq {
+            row[i] = CUT_LINE;
+            count += 1;
+            i += 1;
+            continue;
+        }
+        if edge_run(i, e) {
+            let mut j = i + 1;
+            while j < w && edge_run(j, e) {
+                j += 1;
+            }
+            sample_run(tile, &piece.boundary.edges[e as usize].map, i, py, &mut row[i..j]);
+            count += (j - i) as u64;
+            i = j;
+            continue;
+        }
+        let p = Point::new(i as f64 + 0.5, py);
+        let n = Nearest { edge: e, t: b[i].t, dist: b[i].dist_sq.sqrt() };
+        let m = piece.boundary.extension(p, n);
+        sample_run(tile, &m, i, py, &mut row[i..=i]);
+        count += 1;
+        i += 1;
+    }
+    count
+}
+
+/// Render band `band` (rows `band·band_rows ..`) into RGBA8 straight-alpha bytes: triangle runs
+/// first (each a sampler run under the triangle's map), then per row the allowance of the pixels
+/// left uncovered, then the marks.
 fn render_band(
     piece: &PreparedPiece,
     tile: &Tile,
@@ -168,41 +251,35 @@ fn render_band(
     let w = piece.frame.width_px as usize;
     let y0 = band as u32 * piece.band_rows;
     let h = piece.band_rows.min(piece.frame.height_px - y0) as usize;
-    let mut ids = vec![NONE; w * h];
+    let mut rgba = vec![[0u8; 4]; w * h];
     for &t in &piece.bins[band] {
-        for_each_covered(&piece.triangles[t as usize], w, y0, h, |k| ids[k] = t);
+        let tri = &piece.triangles[t as usize];
+        for_each_span(tri, w, y0, h, |r, lo, hi| {
+            let py = (y0 as usize + r) as f64 + 0.5;
+            sample_run(tile, &tri.map, lo, py, &mut rgba[r * w + lo..r * w + hi]);
+        });
     }
-    let mut rgba = vec![0u8; w * h * 4];
     let mut stats = RasterStats { pixels: (w * h) as u64, ..RasterStats::default() };
+    // Pixels at distance ≥ allowance − cut width from the stitch line are the cut line.
     let cut_w = marks.map_or(0.0, |m| m.cut_line_px);
-    for r in 0..h {
+    let cut_from_sq =
+        if cut_w > 0.0 { (piece.allowance_px - cut_w).max(0.0).powi(2) } else { f64::INFINITY };
+    let mut near = RowNearest::new(w);
+    let mut covered = vec![false; w];
+    for (r, row) in rgba.chunks_exact_mut(w.max(1)).enumerate() {
         let py = (y0 as usize + r) as f64 + 0.5;
-        for i in 0..w {
-            let k = r * w + i;
-            let p = Point::new(i as f64 + 0.5, py);
-            let colour = if ids[k] != NONE {
-                stats.inside_px += 1;
-                let m = &piece.triangles[ids[k] as usize].map;
-                tile.sample(m.at(p), m.dx, m.dy)
-            } else if let Some(n) = piece.boundary.nearest(p) {
-                stats.allowance_px += 1;
-                if cut_w > 0.0 && n.dist >= piece.allowance_px - cut_w {
-                    CUT_LINE
-                } else {
-                    let m = piece.boundary.extension(p, n);
-                    tile.sample(m.at(p), m.dx, m.dy)
-                }
-            } else {
-                continue;
-            };
-            // The print is opaque; the sampler's alpha is ignored inside the cut piece.
-            rgba[4 * k..4 * k + 4].copy_from_slice(&[colour[0], colour[1], colour[2], 255]);
+        for (c, px) in covered.iter_mut().zip(row.iter()) {
+            *c = px[3] != 0;
         }
+        stats.inside_px += covered.iter().filter(|&&c| c).count() as u64;
+        near.scan(&piece.boundary, py, &covered);
+        stats.allowance_px += allowance_row(piece, tile, &near, cut_from_sq, py, row);
     }
+    let mut bytes = rgba.into_flattened();
     if let Some(m) = marks {
-        m.draw_band(&mut rgba, w as u32, h as u32, y0);
+        m.draw_band(&mut bytes, w as u32, h as u32, y0);
     }
-    (rgba, stats)
+    (bytes, stats)
 }
 
 /// Rasterize `piece`, handing each band's RGBA8 rows to `sink(first_row, rows, bytes)` in order.
