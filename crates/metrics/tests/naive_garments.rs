@@ -73,3 +73,29 @@ fn naive_breaks_every_garment_by_about_a_tile_and_nothing_else() {
         }
     }
 }
+
+#[test]
+fn report_pictures_of_the_tshirt_do_not_depend_on_the_thread_count() {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/garmentcode/tshirt.json");
+    let garment = unseam_garment::load_garment(&path).unwrap_or_else(|e| panic!("{e}")).garment;
+    let mesh = unseam_mesh::mesh_garment(&garment, &unseam_mesh::MeshOptions::default())
+        .unwrap_or_else(|e| panic!("tshirt: {e}"));
+    let group = Group::new(GroupName::P6m);
+    let param = unseam_methods::naive::naive(&garment, &mesh, &group, TILE_MM);
+    let m = evaluate(&garment, &param, &group);
+    let tile = unseam_wallpaper::Tile::builtin("builtin:p6m").unwrap();
+    let run = unseam_metrics::RunInfo::default();
+    let files_with = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| unseam_metrics::report_files(&garment, &param, &group, &tile, &m, &run))
+    };
+    let one = files_with(1);
+    let three = files_with(3);
+    let strips = one.iter().filter(|f| f.0.starts_with("strips")).count();
+    let maps = one.iter().filter(|f| f.0.starts_with("heatmaps")).count();
+    assert_eq!(strips, garment.seams.len(), "one strip per seam");
+    assert_eq!(maps, garment.pieces.len(), "one heat map per piece");
+    assert!(one.iter().all(|f| !f.1.is_empty()), "every file has bytes");
+    assert!(one == three, "report bytes differ between 1 and 3 threads");
+}

@@ -1,5 +1,5 @@
 //! Sampler throughput: samples per second on one core, for magnification (bilinear, level 0)
-//! and for the 150 DPI / 20 mm tile case (minification, trilinear).
+//! and for the 150 DPI / 20 mm tile case (minification, trilinear), per point and as rows.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -38,6 +38,24 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    // The batch API over the same points as runs of 256 pixels (a rasterizer's row spans).
+    let (dx, dy) = (Vec2::new(px, 0.0), Vec2::new(0.0, px));
+    let step = dir * px;
+    let mut row = vec![[0u8; 4]; 256];
+    g.bench_function("sample_row_trilinear_150dpi_20mm", |b| {
+        b.iter(|| {
+            let mut acc = 0u32;
+            for run in 0..N / 256 {
+                let p0 = Point::new(
+                    0.1 + (run * 256) as f64 * step.x,
+                    -3.0 + (run * 256) as f64 * step.y,
+                );
+                tile.sample_row(black_box(p0), step, dx, dy, &mut row);
+                acc = row.iter().fold(acc, |a, s| a.wrapping_add(s[0] as u32 + s[3] as u32));
+            }
+            black_box(acc)
+        })
+    });
     g.finish();
 }
 

@@ -23,21 +23,25 @@ pub(crate) fn decode_table() -> &'static [f32; 256] {
 }
 
 /// linear → sRGB8, indexed by round(c · (LEN − 1)).
-pub(crate) fn encode_table() -> &'static [u8] {
-    static T: OnceLock<Vec<u8>> = OnceLock::new();
+pub(crate) fn encode_table() -> &'static [u8; TO_SRGB_LEN] {
+    static T: OnceLock<[u8; TO_SRGB_LEN]> = OnceLock::new();
     T.get_or_init(|| {
-        (0..TO_SRGB_LEN)
-            .map(|i| {
-                let c = i as f64 / (TO_SRGB_LEN - 1) as f64;
-                (linear_to_srgb(c) * 255.0).round().clamp(0.0, 255.0) as u8
-            })
-            .collect()
+        std::array::from_fn(|i| {
+            let c = i as f64 / (TO_SRGB_LEN - 1) as f64;
+            (linear_to_srgb(c) * 255.0).round().clamp(0.0, 255.0) as u8
+        })
     })
 }
 
-/// Encode one linear value with the table.
-#[inline]
-pub(crate) fn encode(table: &[u8], c: f32) -> u8 {
-    let i = (c.clamp(0.0, 1.0) * (TO_SRGB_LEN - 1) as f32 + 0.5) as usize;
-    table[i.min(TO_SRGB_LEN - 1)]
+/// Encode one linear value with the table: clamp to [0, 1] (NaN → 1), then round to the
+/// nearest index by adding 2²³ — for 0 ≤ x < 2²³ the sum's low mantissa bits are round(x) —
+/// so there is no float-to-int conversion and, with the mask, no bounds check.
+#[inline(always)]
+pub(crate) fn encode(table: &[u8; TO_SRGB_LEN], c: f32) -> u8 {
+    const MAGIC: f32 = 8_388_608.0; // 2²³
+    // `if` chains rather than f32::max/min: one minss and one maxss (NaN → 1 → white).
+    let c = if c < 1.0 { c } else { 1.0 };
+    let c = if c > 0.0 { c } else { 0.0 };
+    let x = c * (TO_SRGB_LEN - 1) as f32 + MAGIC;
+    table[(x.to_bits() as usize) & (TO_SRGB_LEN - 1)]
 }

@@ -13,6 +13,7 @@ mod color;
 mod group;
 mod isometry;
 mod lattice;
+mod level;
 mod motif;
 mod name;
 mod sampler;

@@ -2,27 +2,84 @@
 //! within a mip level and trilinear across levels, the level chosen from the longer axis of the
 //! pixel footprint (the Jacobian columns dp/dx, dp/dy) as in OpenGL's `textureGrad`.
 //!
-//! Filtering is in linear light with premultiplied alpha: each level stores f32 RGBA, linear and
-//! premultiplied, built by 2×2 box averaging of the level above (periodic, so odd sizes wrap).
-//! The result is un-premultiplied and encoded to sRGB8 through a table. No crate offers
-//! periodic trilinear sampling of f32 mips at this speed, hence the hand-written loop.
+//! Filtering is in linear light with premultiplied alpha: each [`Level`] stores f32 RGBA,
+//! linear and premultiplied, built by 2×2 box averaging of the level above (periodic, so odd
+//! sizes wrap). The result is un-premultiplied (skipped for an opaque tile, whose alpha is 1
+//! everywhere) and encoded to sRGB8 through a table.
+//!
+//! Speed (≥ 50 M samples/s per core is the target): everything that depends only on the tile
+//! — 1/repeat, texels per pattern unit, per-level sizes as f32 — is computed once; the level
+//! is chosen from the squared footprint with a bit-trick log₂ (no sqrt, no libm); the two
+//! levels are blended by folding the blend weight into the bilinear weights (eight fused
+//! texel loads, no wrap arithmetic thanks to the bordered levels); linear → sRGB8 is one
+//! table load per channel with a float-to-index conversion by the 2²³ magic constant.
+//! [`MipChain::sample_row`] additionally chooses the level once per run of pixels sharing a
+//! footprint. No crate offers periodic trilinear sampling of f32 mips at this speed, hence
+//! the hand-written loop.
 
 use crate::color;
+use crate::level::Level;
 use kurbo::{Point, Vec2};
 
-/// One mip level: `w × h` texels, row-major from the top row, linear premultiplied RGBA.
-#[derive(Clone)]
-pub(crate) struct Level {
-    pub w: usize,
-    pub h: usize,
-    pub texels: Vec<[f32; 4]>,
+/// Blend weights below this use the finer level alone.
+const MIN_BLEND: f32 = 1e-4;
+
+/// The mapping from pattern space to tile coordinates and texels, fixed per repeat rectangle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Frame {
+    /// The repeat rectangle this frame was made for.
+    repeat: Vec2,
+    /// 1 / repeat, per axis.
+    inv_repeat: Vec2,
+    /// Level-0 texels per pattern unit, per axis.
+    texels_per_unit: Vec2,
 }
 
-/// All mip levels of a tile, level 0 the full image, the last 1 × 1.
+impl Frame {
+    fn new(repeat: Vec2, w: usize, h: usize) -> Frame {
+        Frame {
+            repeat,
+            inv_repeat: Vec2::new(1.0 / repeat.x, 1.0 / repeat.y),
+            texels_per_unit: Vec2::new(w as f64 / repeat.x, h as f64 / repeat.y),
+        }
+    }
+
+    /// Squared footprint in level-0 texels: the longer of the two Jacobian columns.
+    #[inline(always)]
+    fn footprint2(&self, dp_dx: Vec2, dp_dy: Vec2) -> f32 {
+        let (sx, sy) = (self.texels_per_unit.x, self.texels_per_unit.y);
+        let lx = (dp_dx.x * sx) * (dp_dx.x * sx) + (dp_dx.y * sy) * (dp_dx.y * sy);
+        let ly = (dp_dy.x * sx) * (dp_dy.x * sx) + (dp_dy.y * sy) * (dp_dy.y * sy);
+        // `if` rather than f64::max: one maxsd, no NaN fix-up (a NaN footprint reads level 0).
+        (if lx > ly { lx } else { ly }) as f32
+    }
+
+    /// Tile coordinates (period 1) of a pattern point, wrapped into [0, 1].
+    #[inline(always)]
+    fn wrap(&self, p: Point) -> (f32, f32) {
+        (wrap_unit(p.x * self.inv_repeat.x), wrap_unit(p.y * self.inv_repeat.y))
+    }
+}
+
+/// Which levels to read: `fine` with weight 1 − t and `fine + 1` with weight t (t = 0 when
+/// the finer level alone is used).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Lod {
+    fine: usize,
+    t: f32,
+}
+
+/// All mip levels of a tile, level 0 the full image, the last 1 × 1, plus what the hot path
+/// precomputes.
 #[derive(Clone)]
 pub(crate) struct MipChain {
     pub levels: Vec<Level>,
-    encode: &'static [u8],
+    encode: &'static [u8; color::TO_SRGB_LEN],
+    frame: Frame,
+    /// Every texel has alpha 1, so un-premultiplying is the identity.
+    opaque: bool,
+    /// Index of the coarsest level (1 × 1), as f32.
+    top: f32,
 }
 
 impl std::fmt::Debug for MipChain {
@@ -32,84 +89,146 @@ impl std::fmt::Debug for MipChain {
 }
 
 impl MipChain {
-    /// Build from sRGB8 RGBA pixels (row-major, top row first).
-    pub(crate) fn new(rgba: &[[u8; 4]], w: usize, h: usize) -> MipChain {
+    /// Build from sRGB8 RGBA pixels (row-major, top row first) covering `repeat`.
+    pub(crate) fn new(rgba: &[[u8; 4]], w: usize, h: usize, repeat: Vec2) -> MipChain {
         let dec = color::decode_table();
-        let texels = rgba
+        let texels: Vec<[f32; 4]> = rgba
             .iter()
             .map(|p| {
                 let a = p[3] as f32 / 255.0;
                 [dec[p[0] as usize] * a, dec[p[1] as usize] * a, dec[p[2] as usize] * a, a]
             })
             .collect();
-        let mut levels = vec![Level { w, h, texels }];
+        let mut levels = vec![Level::from_texels(w, h, &texels)];
         while let Some(last) = levels.last() {
             if last.w == 1 && last.h == 1 {
                 break;
             }
-            let next = downsample(last);
+            let next = last.downsample();
             levels.push(next);
         }
-        MipChain { levels, encode: color::encode_table() }
+        MipChain {
+            top: (levels.len() - 1) as f32,
+            levels,
+            encode: color::encode_table(),
+            frame: Frame::new(repeat, w, h),
+            opaque: rgba.iter().all(|p| p[3] == 255),
+        }
     }
 
-    /// Trilinear sample at tile coordinates (u, v) ∈ ℝ² (period 1, v up) with footprint `rho`
-    /// in level-0 texels; linear premultiplied RGBA.
+    /// The frame for `repeat`: the precomputed one unless the tile's public `repeat` field
+    /// was changed after construction.
+    #[inline(always)]
+    fn frame(&self, repeat: Vec2) -> Frame {
+        if repeat == self.frame.repeat {
+            self.frame
+        } else {
+            Frame::new(repeat, self.levels[0].w, self.levels[0].h)
+        }
+    }
+
+    /// The levels for a squared footprint of `rho2` level-0 texels: level log₂ρ.
+    #[inline(always)]
+    fn lod(&self, rho2: f32) -> Lod {
+        // NaN and magnification (ρ ≤ 1) read level 0.
+        if rho2.is_nan() || rho2 <= 1.0 {
+            return Lod { fine: 0, t: 0.0 };
+        }
+        let lod = 0.5 * fast_log2(rho2);
+        let lod = if lod < self.top { lod } else { self.top };
+        // lod ∈ (0, top], top < 16: u8 truncation is floor and needs no range fix-ups.
+        let fine = lod as u8;
+        let t = lod - fine as f32;
+        let fine = fine as usize;
+        if t <= MIN_BLEND || lod >= self.top { Lod { fine, t: 0.0 } } else { Lod { fine, t } }
+    }
+
+    /// Trilinear sample at wrapped tile coordinates; linear premultiplied RGBA.
+    #[inline(always)]
+    fn at(&self, lod: Lod, u: f32, v: f32) -> [f32; 4] {
+        let mut acc = [0.0; 4];
+        if lod.t == 0.0 {
+            self.levels[lod.fine].accumulate(u, v, 1.0, &mut acc);
+        } else {
+            self.levels[lod.fine].accumulate(u, v, 1.0 - lod.t, &mut acc);
+            self.levels[lod.fine + 1].accumulate(u, v, lod.t, &mut acc);
+        }
+        acc
+    }
+
+    /// Trilinear sample at pattern point `p` of a tile covering `repeat`, footprint
+    /// `dp_dx`, `dp_dy` (pattern units per output pixel); linear premultiplied RGBA.
     #[inline]
-    pub(crate) fn sample_linear(&self, u: f64, v: f64, rho: f32) -> [f32; 4] {
-        // Periodic wrap once in f64, so large pattern coordinates keep their precision.
-        let u = wrap_unit(u);
-        let v = wrap_unit(v);
-        let top = self.levels.len() - 1;
-        if rho <= 1.0 {
-            return bilinear(&self.levels[0], u, v);
+    pub(crate) fn sample_linear(
+        &self,
+        repeat: Vec2,
+        p: Point,
+        dp_dx: Vec2,
+        dp_dy: Vec2,
+    ) -> [f32; 4] {
+        let frame = self.frame(repeat);
+        let lod = self.lod(frame.footprint2(dp_dx, dp_dy));
+        let (u, v) = frame.wrap(p);
+        self.at(lod, u, v)
+    }
+
+    /// As [`sample_linear`](Self::sample_linear), encoded to sRGB8 RGBA.
+    #[inline]
+    pub(crate) fn sample(&self, repeat: Vec2, p: Point, dp_dx: Vec2, dp_dy: Vec2) -> [u8; 4] {
+        self.encode(self.sample_linear(repeat, p, dp_dx, dp_dy))
+    }
+
+    /// `out[i]` = `sample(p0 + i·step)`, all with one footprint: the level is chosen once.
+    pub(crate) fn sample_row(
+        &self,
+        repeat: Vec2,
+        p0: Point,
+        step: Vec2,
+        dp_dx: Vec2,
+        dp_dy: Vec2,
+        out: &mut [[u8; 4]],
+    ) {
+        let frame = self.frame(repeat);
+        let lod = self.lod(frame.footprint2(dp_dx, dp_dy));
+        for (i, o) in out.iter_mut().enumerate() {
+            let p = row_point(p0, step, i);
+            let (u, v) = frame.wrap(p);
+            *o = self.encode(self.at(lod, u, v));
         }
-        let lod = fast_log2(rho).min(top as f32);
-        let l0 = lod as usize;
-        let t = lod - l0 as f32;
-        let a = bilinear(&self.levels[l0], u, v);
-        if t <= 1e-4 || l0 >= top {
-            return a;
-        }
-        let b = bilinear(&self.levels[l0 + 1], u, v);
-        [
-            a[0] + (b[0] - a[0]) * t,
-            a[1] + (b[1] - a[1]) * t,
-            a[2] + (b[2] - a[2]) * t,
-            a[3] + (b[3] - a[3]) * t,
-        ]
     }
 
     /// Un-premultiply and encode to sRGB8.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn encode(&self, c: [f32; 4]) -> [u8; 4] {
+        let t = self.encode;
+        if self.opaque {
+            return [color::encode(t, c[0]), color::encode(t, c[1]), color::encode(t, c[2]), 255];
+        }
         let a = c[3];
-        if a <= 1e-6 {
+        if a.is_nan() || a <= 1e-6 {
             return [0, 0, 0, 0];
         }
         let inv = 1.0 / a;
         [
-            color::encode(self.encode, c[0] * inv),
-            color::encode(self.encode, c[1] * inv),
-            color::encode(self.encode, c[2] * inv),
+            color::encode(t, c[0] * inv),
+            color::encode(t, c[1] * inv),
+            color::encode(t, c[2] * inv),
             (a.clamp(0.0, 1.0) * 255.0 + 0.5) as u8,
         ]
     }
 }
 
-/// Footprint in level-0 texels: the longer of the two Jacobian columns, in texel units.
-#[inline]
-pub(crate) fn footprint(dp_dx: Vec2, dp_dy: Vec2, texels_per_unit: Vec2) -> f32 {
-    let sx = texels_per_unit.x;
-    let sy = texels_per_unit.y;
-    let lx = (dp_dx.x * sx).powi(2) + (dp_dx.y * sy).powi(2);
-    let ly = (dp_dy.x * sx).powi(2) + (dp_dy.y * sy).powi(2);
-    (lx.max(ly) as f32).sqrt()
+/// The i-th point of a row: p0 + i·step, computed per coordinate as written (the contract of
+/// `Tile::sample_row`).
+#[inline(always)]
+pub(crate) fn row_point(p0: Point, step: Vec2, i: usize) -> Point {
+    let k = i as f64;
+    Point::new(p0.x + step.x * k, p0.y + step.y * k)
 }
 
 /// log₂ for x ≥ 1, from the exponent bits plus a quadratic fit of the mantissa (error < 0.01,
 /// plenty for choosing a mip blend weight).
-#[inline]
+#[inline(always)]
 fn fast_log2(x: f32) -> f32 {
     let bits = x.to_bits();
     let e = ((bits >> 23) & 0xff) as f32 - 127.0;
@@ -117,85 +236,19 @@ fn fast_log2(x: f32) -> f32 {
     e + (-0.344_845_6 * m + 2.024_659) * m - 1.674_877_6
 }
 
-/// floor without a libm call (baseline x86-64 has no rounding instruction): truncate, then
-/// step down for negative non-integers.
-#[inline(always)]
-fn floor_f64(x: f64) -> f64 {
-    let t = x as i64 as f64;
-    if t > x { t - 1.0 } else { t }
-}
-
-/// x mod 1 in [0, 1]; non-finite or astronomically large coordinates map to 0, so no index
-/// can leave the level.
+/// x mod 1 in [0, 1], without a libm call (baseline x86-64 has no rounding instruction) and
+/// without a float-to-int conversion: round(x) by the 1.5·2⁵² magic constant (exact for
+/// |x| < 2⁵¹; larger doubles are integers, whose remainder 0 is right), then the remainder
+/// x − round(x) ∈ [−½, ½] moved up by one when negative. Non-finite coordinates map to 1 (≡ 0),
+/// so no index can leave the level.
 #[inline(always)]
 fn wrap_unit(x: f64) -> f32 {
-    let f = x - floor_f64(x);
-    if (0.0..=1.0).contains(&f) { f as f32 } else { 0.0 }
-}
-
-/// Bilinear, periodic, at tile coordinates u, v ∈ [0, 1] (v up).
-#[inline(always)]
-fn bilinear(l: &Level, u: f32, v: f32) -> [f32; 4] {
-    let x = u * l.w as f32 - 0.5;
-    let y = (1.0 - v) * l.h as f32 - 0.5;
-    // x, y ≥ −0.5, so floor is truncation of (x + 1) minus 1.
-    let xi = (x + 1.0) as isize - 1;
-    let yi = (y + 1.0) as isize - 1;
-    let fx = x - xi as f32;
-    let fy = y - yi as f32;
-    let wrap = |i: isize, n: usize| -> usize {
-        if i < 0 {
-            n - 1
-        } else if i as usize >= n {
-            (i as usize) - n
-        } else {
-            i as usize
-        }
-    };
-    let x0 = wrap(xi, l.w);
-    let y0 = wrap(yi, l.h);
-    let x1 = if x0 + 1 == l.w { 0 } else { x0 + 1 };
-    let y1 = if y0 + 1 == l.h { 0 } else { y0 + 1 };
-    let r0 = y0 * l.w;
-    let r1 = y1 * l.w;
-    let t = &l.texels;
-    let (a, b, c, d) = (t[r0 + x0], t[r0 + x1], t[r1 + x0], t[r1 + x1]);
-    let w00 = (1.0 - fx) * (1.0 - fy);
-    let w10 = fx * (1.0 - fy);
-    let w01 = (1.0 - fx) * fy;
-    let w11 = fx * fy;
-    std::array::from_fn(|k| a[k] * w00 + b[k] * w10 + c[k] * w01 + d[k] * w11)
-}
-
-/// Halve a level: each new texel averages four bilinear samples of the level above at ±¼ of
-/// the new texel from its centre. For an even size these are exactly the 2×2 texel centres (a
-/// box); for an odd size (⌈n/2⌉ texels) the new grid still spans the same period, so texel
-/// centres stay aligned with pattern space and the symmetry of the tile survives every level.
-fn downsample(l: &Level) -> Level {
-    let w = l.w.div_ceil(2).max(1);
-    let h = l.h.div_ceil(2).max(1);
-    let mut texels = Vec::with_capacity(w * h);
-    for j in 0..h {
-        for i in 0..w {
-            let mut acc = [0f32; 4];
-            for (du, dv) in [(-0.25, -0.25), (0.25, -0.25), (-0.25, 0.25), (0.25, 0.25)] {
-                let u = ((i as f32 + 0.5 + du) / w as f32).rem_euclid(1.0);
-                let v = 1.0 - ((j as f32 + 0.5 + dv) / h as f32).rem_euclid(1.0);
-                let t = bilinear(l, u, v);
-                for k in 0..4 {
-                    acc[k] += 0.25 * t[k];
-                }
-            }
-            texels.push(acc);
-        }
-    }
-    Level { w, h, texels }
-}
-
-/// Convert a pattern point to tile coordinates (period 1).
-#[inline]
-pub(crate) fn tile_coords(p: Point, repeat: Vec2) -> (f64, f64) {
-    (p.x / repeat.x, p.y / repeat.y)
+    const MAGIC: f64 = 6_755_399_441_055_744.0; // 1.5 · 2⁵²
+    let r = x - ((x + MAGIC) - MAGIC);
+    let f = if r < 0.0 { r + 1.0 } else { r };
+    // Clamp by `if` (minsd/maxsd, no branch); NaN → 1, the same texels as 0.
+    let f = if f < 1.0 { f } else { 1.0 };
+    (if f > 0.0 { f } else { 0.0 }) as f32
 }
 
 /// Level 0 blurred by a periodic Gaussian of `sigma_px` texels (separable, kernel to ±3σ): a
@@ -229,12 +282,12 @@ pub(crate) fn gaussian_level(l: &Level, sigma_px: f64) -> Level {
         }
         out
     };
-    let tmp = pass(&l.texels, true);
-    Level { w: l.w, h: l.h, texels: pass(&tmp, false) }
+    let tmp = pass(&l.unpadded(), true);
+    Level::from_texels(l.w, l.h, &pass(&tmp, false))
 }
 
 /// Bilinear periodic sample of one level at tile coordinates (u, v), any real values.
 #[inline]
 pub(crate) fn bilinear_periodic(l: &Level, u: f64, v: f64) -> [f32; 4] {
-    bilinear(l, wrap_unit(u), wrap_unit(v))
+    l.bilinear(wrap_unit(u), wrap_unit(v))
 }

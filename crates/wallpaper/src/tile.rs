@@ -145,7 +145,7 @@ impl Tile {
         if !(repeat.x > 0.0 && repeat.y > 0.0 && repeat.x.is_finite() && repeat.y.is_finite()) {
             return Err(size_err(format!("repeat rectangle {repeat:?} must be positive")));
         }
-        let mips = Arc::new(MipChain::new(&rgba, width as usize, height as usize));
+        let mips = Arc::new(MipChain::new(&rgba, width as usize, height as usize, repeat));
         Ok(Tile { rgba, width, height, repeat, group, source: source.into(), mips })
     }
 
@@ -231,17 +231,21 @@ impl Tile {
     /// pixel (the footprint). Periodic, trilinear in linear light, returns sRGB8 RGBA.
     #[inline]
     pub fn sample(&self, p: Point, dp_dx: Vec2, dp_dy: Vec2) -> [u8; 4] {
-        self.mips.encode(self.sample_linear(p, dp_dx, dp_dy))
+        self.mips.sample(self.repeat, p, dp_dx, dp_dy)
     }
 
     /// As [`sample`](Self::sample) but linear-light premultiplied RGBA in [0, 1].
     #[inline]
     pub fn sample_linear(&self, p: Point, dp_dx: Vec2, dp_dy: Vec2) -> [f32; 4] {
-        let (u, v) = sampler::tile_coords(p, self.repeat);
-        let per_unit =
-            Vec2::new(self.width as f64 / self.repeat.x, self.height as f64 / self.repeat.y);
-        let rho = sampler::footprint(dp_dx, dp_dy, per_unit);
-        self.mips.sample_linear(u, v, rho)
+        self.mips.sample_linear(self.repeat, p, dp_dx, dp_dy)
+    }
+
+    /// A run of samples sharing one footprint — a row of output pixels under one affine map:
+    /// `out[i] = sample(p0 + i·step, dp_dx, dp_dy)` with the point computed per coordinate as
+    /// `p0.x + step.x · i`, `p0.y + step.y · i` (bit-identical to calling [`sample`](Self::sample)
+    /// at those points), but the mip level is chosen once for the whole run.
+    pub fn sample_row(&self, p0: Point, step: Vec2, dp_dx: Vec2, dp_dy: Vec2, out: &mut [[u8; 4]]) {
+        self.mips.sample_row(self.repeat, p0, step, dp_dx, dp_dy, out)
     }
 
     /// Size of one pixel in pattern units (x, y).
@@ -250,7 +254,7 @@ impl Tile {
     }
 
     /// Level 0 blurred by a periodic Gaussian (for the symmetry check).
-    pub(crate) fn blurred_level(&self, sigma_px: f64) -> sampler::Level {
+    pub(crate) fn blurred_level(&self, sigma_px: f64) -> crate::level::Level {
         sampler::gaussian_level(&self.mips.levels[0], sigma_px)
     }
 

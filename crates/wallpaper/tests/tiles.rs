@@ -234,3 +234,44 @@ fn images_load_with_clear_errors() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_row_of_samples_equals_the_samples_one_by_one() {
+    // 150 DPI, 20 mm tile (minified, trilinear), magnified (bilinear), and a sheared footprint,
+    // along a run crossing several tile periods and negative coordinates.
+    let px = 25.4 / 150.0 / 20.0;
+    for name in ["builtin:p6m", "builtin:pinwheel"] {
+        let tile = Tile::builtin(name).unwrap_or_else(|e| panic!("{e}"));
+        for (dx, dy) in [
+            (Vec2::new(px, 0.0), Vec2::new(0.0, px)),
+            (Vec2::new(0.05 * px, 0.0), Vec2::new(0.0, 0.05 * px)),
+            (Vec2::new(3.0 * px, px), Vec2::new(-px, 0.5 * px)),
+        ] {
+            let (p0, step) = (Point::new(-2.37, -1.91), Vec2::new(0.8 * px * 7.0, 0.6 * px * 7.0));
+            let mut row = vec![[0u8; 4]; 700];
+            tile.sample_row(p0, step, dx, dy, &mut row);
+            for (i, c) in row.iter().enumerate() {
+                let p = Point::new(p0.x + step.x * i as f64, p0.y + step.y * i as f64);
+                assert_eq!(*c, tile.sample(p, dx, dy), "{name}: sample {i} at {p:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn extreme_coordinates_and_footprints_do_not_panic() {
+    let tile = motif(GroupName::P4, 3);
+    let px = Vec2::new(0.01, 0.0);
+    for p in [
+        Point::new(f64::NAN, 0.5),
+        Point::new(f64::INFINITY, -f64::INFINITY),
+        Point::new(1e300, -1e300),
+        Point::new(-1e-300, 4.0e15),
+    ] {
+        let _ = tile.sample(p, px, px.turn_90());
+    }
+    for d in [Vec2::new(f64::NAN, 0.0), Vec2::new(1e300, 1e300), Vec2::ZERO] {
+        let c = tile.sample(Point::new(0.3, 0.2), d, d);
+        assert_eq!(c[3], 255, "opaque tile stays opaque under footprint {d:?}");
+    }
+}

@@ -3,6 +3,10 @@
 //! network: the summary tables, the seam strips and the heat maps), `strips/<seam>.png` and
 //! `heatmaps/<piece>.png`. The files are returned as (relative path, bytes) so the caller
 //! decides where and how (atomically) to write them.
+//!
+//! The pictures are made in parallel (rayon: pieces' boundaries and locators, then strips,
+//! then heat maps), each by a pure function of its inputs and collected in a fixed order, so
+//! the bytes do not depend on the number of threads.
 
 mod heatmap;
 mod html;
@@ -11,11 +15,13 @@ mod strip;
 
 pub use heatmap::{CONFORMAL_TOP, conformal_colour, heat_map};
 pub use raster::{Canvas, colormap};
-pub use strip::{StripSide, seam_strip};
+pub use strip::{StripSide, seam_strip, seam_strip_with};
 
 use crate::boundary::MeshBoundary;
 use crate::distortion::triangle_distortion;
+use crate::locate::TriangleLocator;
 use crate::metrics::Metrics;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 use unseam_garment::Garment;
@@ -91,31 +97,45 @@ pub fn report_files(
         vec![(PathBuf::from("report.json"), report_json(garment, metrics, run).into_bytes())];
     let sides: Vec<Option<(&unseam_param::PieceParam, MeshBoundary)>> = garment
         .pieces
-        .iter()
+        .par_iter()
         .map(|p| param.piece(&p.name).map(|pp| (pp, MeshBoundary::new(pp))))
         .collect();
     let valid = param.check().is_ok();
     let mut strips = Vec::new();
-    if valid {
-        for seam in &garment.seams {
-            let name = format!("{}~{}", garment.segment_name(seam.a), garment.segment_name(seam.b));
-            let side =
-                |i: usize| sides[i].as_ref().map(|(p, b)| StripSide { param: p, boundary: b });
-            if let (Some(a), Some(b)) = (side(seam.a.piece), side(seam.b.piece)) {
-                let canvas = seam_strip(garment, seam, a, b, tile, param.tile_mm);
-                files.push((strip_path(&name), canvas.png()));
-                strips.push(name);
-            }
-        }
-    }
     let mut maps = Vec::new();
     if valid {
-        for (p, side) in garment.pieces.iter().zip(&sides) {
-            if let Some((pp, _)) = side {
+        // One locator per piece, shared by every seam of that piece.
+        let locators: Vec<Option<TriangleLocator>> =
+            sides.par_iter().map(|s| s.as_ref().map(|(p, b)| TriangleLocator::new(p, b))).collect();
+        let rendered: Vec<(String, Vec<u8>)> = garment
+            .seams
+            .par_iter()
+            .filter_map(|seam| {
+                let a = locators[seam.a.piece].as_ref()?;
+                let b = locators[seam.b.piece].as_ref()?;
+                let name =
+                    format!("{}~{}", garment.segment_name(seam.a), garment.segment_name(seam.b));
+                let canvas = seam_strip_with(garment, seam, a, b, tile, param.tile_mm);
+                Some((name, canvas.png()))
+            })
+            .collect();
+        for (name, png) in rendered {
+            files.push((strip_path(&name), png));
+            strips.push(name);
+        }
+        let rendered: Vec<(String, Vec<u8>)> = garment
+            .pieces
+            .par_iter()
+            .zip(&sides)
+            .filter_map(|(p, side)| {
+                let (pp, _) = side.as_ref()?;
                 let tris = triangle_distortion(pp, param.tile_mm);
-                files.push((heat_map_path(&p.name), heat_map(pp, &tris).png()));
-                maps.push(p.name.clone());
-            }
+                Some((p.name.clone(), heat_map(pp, &tris).png()))
+            })
+            .collect();
+        for (name, png) in rendered {
+            files.push((heat_map_path(&name), png));
+            maps.push(name);
         }
     }
     let page = html::report_html(garment, metrics, run, &strips, &maps);

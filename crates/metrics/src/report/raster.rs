@@ -115,11 +115,14 @@ impl Canvas {
         cx - x
     }
 
-    /// Encode as PNG.
+    /// Encode as PNG, with the fast settings (these are previews, not print files): fdeflate's
+    /// fast compression and adaptive row filters.
     pub fn png(&self) -> Vec<u8> {
+        use image::codecs::png::{CompressionType, FilterType, PngEncoder};
         let mut out = Vec::new();
         let bytes: Vec<u8> = self.rgba.iter().flatten().copied().collect();
-        let enc = image::codecs::png::PngEncoder::new(&mut out);
+        let enc =
+            PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Adaptive);
         // Encoding an in-memory buffer of the right size into a Vec cannot fail.
         match enc.write_image(&bytes, self.width, self.height, image::ExtendedColorType::Rgba8) {
             Ok(()) => out,

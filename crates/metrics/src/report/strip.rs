@@ -10,11 +10,17 @@
 //! Each point is located in its piece's mesh ([`TriangleLocator`]) and coloured by
 //! `Tile::sample` with the pixel's footprint in pattern space. Points outside a piece (a band
 //! wider than a narrow piece, the concave side of a curve) are drawn as a grey checker.
+//!
+//! Columns are independent and rendered in parallel (rayon); each pixel depends only on its
+//! column and row, so the image does not depend on the number of threads. [`seam_strip_with`]
+//! takes locators built once per piece, so a report over many seams bins each piece's
+//! triangles once.
 
 use super::raster::Canvas;
 use crate::arclen::ArcCurve;
 use crate::boundary::MeshBoundary;
 use crate::locate::TriangleLocator;
+use rayon::prelude::*;
 use unseam_garment::{Garment, Seam};
 use unseam_param::PieceParam;
 use unseam_wallpaper::Tile;
@@ -39,6 +45,20 @@ pub fn seam_strip(
     tile: &Tile,
     tile_mm: f64,
 ) -> Canvas {
+    let loc_a = TriangleLocator::new(a.param, a.boundary);
+    let loc_b = TriangleLocator::new(b.param, b.boundary);
+    seam_strip_with(garment, seam, &loc_a, &loc_b, tile, tile_mm)
+}
+
+/// [`seam_strip`] with the two sides' point locators given (built once per piece).
+pub fn seam_strip_with(
+    garment: &Garment,
+    seam: &Seam,
+    loc_a: &TriangleLocator,
+    loc_b: &TriangleLocator,
+    tile: &Tile,
+    tile_mm: f64,
+) -> Canvas {
     let ca = ArcCurve::new(garment.segment(seam.a).curve);
     let cb = ArcCurve::new(garment.segment(seam.b).curve);
     let len = ca.len().max(1e-6);
@@ -48,15 +68,16 @@ pub fn seam_strip(
     let band_mm = (1.5 * tile_mm).clamp(10.0, 80.0);
     let rows = ((band_mm * px_per_mm).ceil() as u32).max(24);
     let mut canvas = Canvas::new(w + 2 * MARGIN_PX, 2 * rows, [255, 255, 255, 255]);
-    let loc_a = TriangleLocator::new(a.param, a.boundary);
-    let loc_b = TriangleLocator::new(b.param, b.boundary);
     let mm_per_px = 1.0 / px_per_mm;
     let reach = 2.0 * mm_per_px;
     let sigma = if seam.same_direction { 1.0 } else { -1.0 };
-    for x in 0..w {
+    // Column x: 2·rows pixels, side a's rows top to bottom (row rows−1−r holds distance r),
+    // then side b's.
+    let column = |x: u32| -> Vec<[u8; 4]> {
         let s = (x as f64 + 0.5) / w as f64;
         let fa = ca.frame(s);
         let fb = cb.frame(seam.partner_param(s));
+        let mut out = vec![[0u8; 4]; 2 * rows as usize];
         for r in 0..rows {
             let d = (r as f64 + 0.5) * mm_per_px;
             // Side a: row rows−1−r (just above the seam line for r = 0), image down = −n_a.
@@ -65,16 +86,21 @@ pub fn seam_strip(
                 let dy = l.jacobian.apply(-fa.inward * mm_per_px);
                 tile.sample(l.uv, dx, dy)
             });
-            let y = (rows - 1 - r) as i64;
-            canvas.put((x + MARGIN_PX) as i64, y, colour.unwrap_or_else(|| checker(x, r)));
+            out[(rows - 1 - r) as usize] = colour.unwrap_or_else(|| checker(x, r));
             // Side b: row rows + r, image right = σ·t_b, image down = n_b.
             let colour = loc_b.locate(fb.point + fb.inward * d, reach).map(|l| {
                 let dx = l.jacobian.apply(fb.tangent * (sigma * mm_per_px));
                 let dy = l.jacobian.apply(fb.inward * mm_per_px);
                 tile.sample(l.uv, dx, dy)
             });
-            let y = (rows + r) as i64;
-            canvas.put((x + MARGIN_PX) as i64, y, colour.unwrap_or_else(|| checker(x, r)));
+            out[(rows + r) as usize] = colour.unwrap_or_else(|| checker(x, r));
+        }
+        out
+    };
+    let columns: Vec<Vec<[u8; 4]>> = (0..w).into_par_iter().map(column).collect();
+    for (x, col) in columns.iter().enumerate() {
+        for (y, c) in col.iter().enumerate() {
+            canvas.put(x as i64 + MARGIN_PX as i64, y as i64, *c);
         }
     }
     // Ticks in the margins mark the seam line without covering the print.
