@@ -45,9 +45,9 @@ pub const MAX_START_EPS: f64 = 0.2;
 /// Largest factor by which ε may stay from one outer round to the next (the paper's rule alone
 /// shrinks ε by only ~5% per round while a triangle is badly inverted).
 pub const EPS_DECAY: f64 = 0.8;
-/// Quasi-Newton iterations allowed per call, over all regions: bounds the time spent on maps that
-/// cannot be untangled (the method then fails with `ShapeError::Folded`).
-pub const MAX_ITERATIONS: usize = 4000;
+/// Quasi-Newton iterations allowed per region: bounds the time spent on maps that cannot be
+/// untangled (the method then fails with `ShapeError::Folded`).
+pub const MAX_ITERATIONS: usize = 1500;
 /// Extra outer rounds after the map is fold-free, spent lowering distortion with ε → 0.
 pub const POLISH_ROUNDS: usize = 2;
 
@@ -207,9 +207,8 @@ pub fn untangle(pieces: &[UntanglePiece<'_>], x: &mut [Point], tile_mm: f64) -> 
         return rounds;
     }
     let adj = unknown_graph(pieces, x.len());
-    let mut budget = MAX_ITERATIONS;
     for round in 0..=LOCAL_ROUNDS {
-        if count == 0 || budget == 0 {
+        if count == 0 {
             break;
         }
         let start = Instant::now();
@@ -219,8 +218,7 @@ pub fn untangle(pieces: &[UntanglePiece<'_>], x: &mut [Point], tile_mm: f64) -> 
             None => vec![true; x.len()],
         };
         let (outer_rounds, iterations, unknowns, triangles) =
-            relax_region(pieces, x, &free, tile_mm, budget);
-        budget = budget.saturating_sub(iterations);
+            relax_region(pieces, x, &free, tile_mm, MAX_ITERATIONS);
         (count, folds) = fold_count(pieces, x);
         rounds.push(UntangleRound {
             rings,
