@@ -190,10 +190,24 @@ impl MipChain {
     ) {
         let frame = self.frame(repeat);
         let lod = self.lod(frame.footprint2(dp_dx, dp_dy));
-        for (i, o) in out.iter_mut().enumerate() {
-            let p = row_point(p0, step, i);
-            let (u, v) = frame.wrap(p);
-            *o = self.encode(self.at(lod, u, v));
+        // The level choice is hoisted out of the loop: one loop per case.
+        if lod.t == 0.0 {
+            let level = &self.levels[lod.fine];
+            for (i, o) in out.iter_mut().enumerate() {
+                let (u, v) = frame.wrap(row_point(p0, step, i));
+                let mut acc = [0.0; 4];
+                level.accumulate(u, v, 1.0, &mut acc);
+                *o = self.encode(acc);
+            }
+        } else {
+            let (fine, coarse) = (&self.levels[lod.fine], &self.levels[lod.fine + 1]);
+            for (i, o) in out.iter_mut().enumerate() {
+                let (u, v) = frame.wrap(row_point(p0, step, i));
+                let mut acc = [0.0; 4];
+                fine.accumulate(u, v, 1.0 - lod.t, &mut acc);
+                coarse.accumulate(u, v, lod.t, &mut acc);
+                *o = self.encode(acc);
+            }
         }
     }
 
