@@ -61,30 +61,13 @@ pub fn render_print(
         None
     };
     let w = f.width_px as usize;
-    let (mut rgb, mut alpha) = (Vec::new(), Vec::new());
-    let (mut prev_rgb, mut prev_alpha) = (vec![0u8; 3 * w], vec![0u8; w]);
+    let mut up = UpPredictor::new(w);
     let stats = rasterize_piece(piece, tile, marks, |_, _, bytes| {
         rows.write_rows(bytes)?;
         if let (Some(cz), Some(az)) = (rgb_z.as_mut(), alpha_z.as_mut()) {
-            rgb.clear();
-            alpha.clear();
-            // PNG "Up" prediction per row (tag byte 2, then the difference to the row above):
-            // print rows are strongly correlated vertically, and deflate alone compresses raw
-            // samples poorly.
-            for row in bytes.chunks_exact(4 * w) {
-                rgb.push(2);
-                alpha.push(2);
-                for (i, px) in row.chunks_exact(4).enumerate() {
-                    for c in 0..3 {
-                        rgb.push(px[c].wrapping_sub(prev_rgb[3 * i + c]));
-                        prev_rgb[3 * i + c] = px[c];
-                    }
-                    alpha.push(px[3].wrapping_sub(prev_alpha[i]));
-                    prev_alpha[i] = px[3];
-                }
-            }
-            cz.write_data(&rgb).map_err(io(name))?;
-            az.write_data(&alpha).map_err(io(name))?;
+            up.predict(bytes);
+            cz.write_data(&up.rgb).map_err(io(name))?;
+            az.write_data(&up.alpha).map_err(io(name))?;
         }
         Ok(())
     })?;
@@ -98,4 +81,118 @@ pub fn render_print(
         _ => None,
     };
     Ok(PrintedPiece { name: piece.name.clone(), png, pdf, stats })
+}
+
+/// PNG "Up" prediction of RGBA8 rows into the PDF's two sample streams (tag byte 2 per row, then
+/// each sample minus the one above it): print rows are strongly correlated vertically, and
+/// deflate alone compresses raw samples poorly. Rows arrive in bands; the last row of a band is
+/// kept as the row above the next band's first.
+struct UpPredictor {
+    w: usize,
+    /// The row above the next one (RGBA8; zero above the image).
+    above: Vec<u8>,
+    /// Predicted RGB rows of the last band.
+    rgb: Vec<u8>,
+    /// Predicted alpha rows of the last band.
+    alpha: Vec<u8>,
+}
+
+impl UpPredictor {
+    fn new(w: usize) -> UpPredictor {
+        UpPredictor { w, above: vec![0; 4 * w], rgb: Vec::new(), alpha: Vec::new() }
+    }
+
+    /// Predict whole RGBA8 rows `bytes` into `rgb` and `alpha`.
+    fn predict(&mut self, bytes: &[u8]) {
+        let w = self.w;
+        if w == 0 {
+            return;
+        }
+        let rows = bytes.len() / (4 * w);
+        self.rgb.resize(rows * (3 * w + 1), 0);
+        self.alpha.resize(rows * (w + 1), 0);
+        let rgb_rows = self.rgb.chunks_exact_mut(3 * w + 1);
+        let alpha_rows = self.alpha.chunks_exact_mut(w + 1);
+        for (r, (row, (rgb, alpha))) in
+            bytes.chunks_exact(4 * w).zip(rgb_rows.zip(alpha_rows)).enumerate()
+        {
+            let above = if r == 0 { &self.above[..] } else { &bytes[(r - 1) * 4 * w..r * 4 * w] };
+            rgb[0] = 2;
+            alpha[0] = 2;
+            let px = row.chunks_exact(4).zip(above.chunks_exact(4));
+            for ((p, q), (o, a)) in px.zip(rgb[1..].chunks_exact_mut(3).zip(&mut alpha[1..])) {
+                o[0] = p[0].wrapping_sub(q[0]);
+                o[1] = p[1].wrapping_sub(q[1]);
+                o[2] = p[2].wrapping_sub(q[2]);
+                *a = p[3].wrapping_sub(q[3]);
+            }
+        }
+        if rows > 0 {
+            self.above.copy_from_slice(&bytes[(rows - 1) * 4 * w..rows * 4 * w]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::prepared::{RasterOptions, prepare_piece};
+    use crate::rasterize::rasterize_to_rgba;
+
+    /// Undo the per-row Up prediction of a PDF sample stream with `n` samples per row.
+    fn unpredict(stream: &[u8], n: usize) -> Vec<u8> {
+        let mut out: Vec<u8> = Vec::with_capacity(stream.len());
+        for (r, row) in stream.chunks_exact(n + 1).enumerate() {
+            assert_eq!(row[0], 2, "row {r} is not Up-predicted");
+            for (i, &d) in row[1..].iter().enumerate() {
+                let above = if r == 0 { 0 } else { out[(r - 1) * n + i] };
+                out.push(d.wrapping_add(above));
+            }
+        }
+        out
+    }
+
+    /// On a tshirt piece with bands of 7 rows: the PNG, the PDF's RGB and alpha streams and the
+    /// in-memory raster are the same pixels, and the bytes do not depend on the thread count.
+    #[test]
+    fn png_and_pdf_streams_hold_the_raster_whatever_the_thread_count() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../tests/data/garmentcode/tshirt.json");
+        let g = unseam_garment::load_garment(&path).expect("tshirt loads").garment;
+        let mesh =
+            unseam_mesh::mesh_garment(&g, &unseam_mesh::MeshOptions::default()).expect("mesh");
+        let group = unseam_wallpaper::Group::new(unseam_wallpaper::GroupName::P6m);
+        let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0);
+        let tile = Tile::builtin("builtin:p6m").expect("builtin tile");
+        let opts = RasterOptions { dpi: 40.0, band_rows: 7, ..RasterOptions::default() };
+        let piece =
+            prepare_piece(&param.pieces[0], g.pieces[0].bounding_box(), &opts).expect("prepared");
+        let marks = PieceMarks::new(&g, 0, &piece);
+        let render = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+            pool.install(|| render_print(&piece, &tile, Some(&marks), true)).expect("rendered")
+        };
+        let one = render(1);
+        let three = render(3);
+        let (w, h) = (piece.frame.width_px as usize, piece.frame.height_px as usize);
+        let (raster, stats) = rasterize_to_rgba(&piece, &tile, Some(&marks)).expect("raster");
+        assert_eq!(raster.len(), 4 * w * h);
+        assert!(stats.inside_px > 10_000 && stats.allowance_px > 1_000, "{stats:?}");
+        for p in [&one, &three] {
+            assert_eq!(p.png, one.png);
+            let pdf = p.pdf.as_ref().expect("pdf streams");
+            let png = image::load_from_memory(&p.png).expect("png decodes").to_rgba8();
+            assert_eq!(png.as_raw(), &raster);
+            let rgb = unpredict(&fdeflate::decompress_to_vec(&pdf.rgb_zlib).expect("rgb"), 3 * w);
+            let alpha = unpredict(&fdeflate::decompress_to_vec(&pdf.alpha_zlib).expect("alpha"), w);
+            assert_eq!((rgb.len(), alpha.len()), (3 * w * h, w * h));
+            for (k, px) in raster.chunks_exact(4).enumerate() {
+                assert_eq!(&rgb[3 * k..3 * k + 3], &px[..3], "rgb of pixel {k}");
+                assert_eq!(alpha[k], px[3], "alpha of pixel {k}");
+            }
+        }
+        let (one_pdf, three_pdf) = (one.pdf.expect("pdf"), three.pdf.expect("pdf"));
+        assert_eq!(one_pdf.rgb_zlib, three_pdf.rgb_zlib);
+        assert_eq!(one_pdf.alpha_zlib, three_pdf.alpha_zlib);
+    }
 }
