@@ -170,6 +170,56 @@ pub fn mesh_garment(g: &Garment, opts: &MeshOptions) -> Result<GarmentMesh, Mesh
     Ok(GarmentMesh { pieces, stats })
 }
 
+/// Triangulate one piece of an existing garment mesh again inside its boundary samples, with
+/// other options (e.g. another interior lattice spacing for this piece alone).
+///
+/// The boundary vertices, their order, indices `0..boundary.len()` and their [`BoundaryVertex`]
+/// records are kept exactly, so seam matching with the other pieces is untouched; only the
+/// boundary row, the lattice and the refined band inside follow `opts.spacing_mm` (the boundary
+/// counts that `opts` would give are not used).
+pub fn remesh_piece_interior(
+    g: &Garment,
+    pi: usize,
+    piece: &PieceMesh,
+    opts: &MeshOptions,
+) -> Result<PieceMesh, MeshError> {
+    opts.validate()?;
+    let name = || g.pieces.get(pi).map_or_else(|| format!("#{pi}"), |p| p.name.clone());
+    let n = piece.boundary.len();
+    let loop_points = piece.vertices.get(..n).ok_or_else(|| MeshError::Triangulation {
+        piece: name(),
+        reason: format!("the mesh has {} vertices but {n} boundary samples", piece.vertices.len()),
+    })?;
+    let segment_id = |v: usize| {
+        let seg = piece.boundary.get(v).map_or(0, |b| b.segment);
+        g.pieces
+            .get(pi)
+            .and_then(|p| p.boundary.get(seg))
+            .map_or_else(String::new, |s| s.id.clone())
+    };
+    match triangulate_loop(loop_points, opts) {
+        Ok(m) => Ok(PieceMesh {
+            vertices: m.vertices,
+            triangles: m.triangles,
+            boundary: piece.boundary.clone(),
+        }),
+        Err(LoopError::Crossing(edges)) => {
+            let first = edges.first().copied().unwrap_or(0);
+            let other = edges.iter().copied().find(|&e| e != first).unwrap_or(first);
+            Err(MeshError::BoundaryCrossing {
+                piece: name(),
+                segment_a: segment_id(first),
+                segment_b: segment_id(other),
+                samples: n,
+            })
+        }
+        Err(LoopError::Coincident(v)) => {
+            Err(MeshError::CoincidentSamples { piece: name(), segment: segment_id(v) })
+        }
+        Err(LoopError::Spade(reason)) => Err(MeshError::Triangulation { piece: name(), reason }),
+    }
+}
+
 fn mesh_piece(
     samples: &BoundarySamples,
     pi: usize,

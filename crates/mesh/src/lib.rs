@@ -23,7 +23,8 @@ mod triangulate;
 
 pub use error::MeshError;
 pub use garment_mesh::{
-    GarmentMesh, MAX_RESAMPLING_ROUNDS, MeshStats, PieceMesh, PieceStats, mesh_garment, piece_stats,
+    GarmentMesh, MAX_RESAMPLING_ROUNDS, MeshStats, PieceMesh, PieceStats, mesh_garment,
+    piece_stats, remesh_piece_interior,
 };
 pub use harmonic::{HarmonicSolver, harmonic_map};
 pub use laplacian::cotan_laplacian;

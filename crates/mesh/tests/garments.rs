@@ -283,3 +283,49 @@ fn lattice_interior_is_equilateral_and_seam_matched() {
         }
     }
 }
+
+/// Re-meshing one piece's interior at another spacing (what sixfold's per-piece scale fit does)
+/// keeps that piece's boundary samples and records exactly, so its seams still match the other
+/// pieces; the new mesh is counter-clockwise and covers the same sampled area.
+#[test]
+fn remeshing_a_piece_interior_keeps_its_boundary() {
+    use unseam_mesh::{Interior, remesh_piece_interior};
+    let g = load(&root().join("tests/data/garmentcode/tshirt.json"));
+    let opts = MeshOptions {
+        spacing_mm: 60.0,
+        min_samples_per_segment: 0,
+        grade_joints: false,
+        interior: Interior::Lattice { clearance: 1.4, boundary_row: true },
+        ..MeshOptions::default()
+    };
+    let m = match mesh_garment(&g, &opts) {
+        Ok(m) => m,
+        Err(e) => panic!("tshirt: {e}"),
+    };
+    for (pi, pm) in m.pieces.iter().enumerate() {
+        let n = pm.boundary.len();
+        for f in [0.8, 1.25] {
+            let o = MeshOptions { spacing_mm: opts.spacing_mm * f, ..opts };
+            let r = match remesh_piece_interior(&g, pi, pm, &o) {
+                Ok(r) => r,
+                Err(e) => panic!("tshirt piece {pi} at {f}: {e}"),
+            };
+            assert_eq!(r.boundary, pm.boundary);
+            assert_eq!(r.vertices[..n], pm.vertices[..n]);
+            let area: f64 = r
+                .triangles
+                .iter()
+                .map(|t| {
+                    let a = 0.5 * cross(t.map(|i| r.vertices[i as usize]));
+                    assert!(a > 0.0, "piece {pi} at {f}: clockwise triangle");
+                    a
+                })
+                .sum();
+            let exact = m.stats.per_piece[pi].mesh_area_mm2;
+            assert!(
+                (area - exact).abs() < 1e-6 * exact,
+                "piece {pi} at {f}: area {area} vs {exact}"
+            );
+        }
+    }
+}

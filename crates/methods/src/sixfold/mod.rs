@@ -7,6 +7,9 @@
 //!
 //! 1. mesh the garment with seam-matched boundary samples ([`unseam_mesh::mesh_garment`]) at a
 //!    spacing of about one tile, so that one triangle is one tile and the print keeps its size;
+//!    the spacing is calibrated on the output's median scale, then each piece still off by more
+//!    than [`PIECE_SCALE_TOLERANCE`] gets its own interior spacing inside its unchanged,
+//!    seam-matched boundary samples (a 1-D search, `fit_pieces`);
 //! 2. pull the interior towards equilateral ([`smoothing`]: Delaunay flips and Laplacian
 //!    smoothing, boundary fixed, never inverting) — a triangle's conformal distortion is exactly
 //!    its deviation from equilateral;
@@ -96,7 +99,7 @@ impl Default for SixfoldOptions {
 /// Wall-clock times of the stages (milliseconds).
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct SixfoldTimings {
-    /// Meshing (all rounds).
+    /// Meshing (all rounds, the per-piece scale fit included).
     pub mesh_ms: f64,
     /// Smoothing, seam grading, tiles and curved patches (pieces in parallel).
     pub tiles_ms: f64,
@@ -283,7 +286,7 @@ pub fn sixfold(
     let mut mesh_ms = 0.0;
     let mut round = 0;
     let mut calibration = 0;
-    let mut best: Option<(f64, SixfoldResult)> = None;
+    let mut best: Option<(f64, SixfoldResult, Vec<PieceMesh>, MeshOptions)> = None;
     loop {
         let t = Instant::now();
         let mesh = mesh_garment(garment, &mesh_opts)?;
@@ -306,15 +309,23 @@ pub fn sixfold(
                 // lattice appear or vanish), so the step is damped and the best round is kept.
                 let scale = output_median_scale(&result.parameterization.pieces, tile_mm);
                 let error = (scale - 1.0).abs();
-                if best.as_ref().is_none_or(|(e, _)| error < *e) {
-                    best = Some((error, result));
+                if best.as_ref().is_none_or(|(e, ..)| error < *e) {
+                    best = Some((error, result, mesh.pieces, mesh_opts));
                 }
                 if opts.calibrate_scale && calibration < MAX_CALIBRATION_ROUNDS && error > 0.03 {
                     mesh_opts.spacing_mm *= scale.sqrt();
                     calibration += 1;
                     continue;
                 }
-                let Some((_, mut result)) = best.take() else { continue };
+                let Some((error, result, pieces, best_opts)) = best.take() else { continue };
+                // Pieces a few tiles wide still miss: fit each one's interior spacing alone.
+                let t = Instant::now();
+                let mut result = if opts.calibrate_scale {
+                    fit_pieces(garment, group, tile_mm, opts, &best_opts, pieces, (error, result))?
+                } else {
+                    result
+                };
+                mesh_ms += t.elapsed().as_secs_f64() * 1e3;
                 result.stats.boundary_rounds = round;
                 result.stats.timings.mesh_ms = mesh_ms;
                 result.stats.timings.total_ms = start.elapsed().as_secs_f64() * 1e3;
@@ -339,6 +350,108 @@ pub fn sixfold(
             Err(e) => return Err(e),
         }
     }
+}
+
+/// A piece whose own area-weighted median scale is further than this from 1 gets its interior
+/// lattice spacing fitted alone (`fit_pieces`).
+pub const PIECE_SCALE_TOLERANCE: f64 = 0.03;
+
+/// Out of tolerance, a candidate's scale error is charged this much per unit its conformal p95
+/// rises above the piece's current mesh (so a slightly better scale does not buy much worse
+/// shapes).
+const PIECE_SHAPE_WEIGHT: f64 = 0.25;
+
+/// Interior spacings tried per piece, as factors on the garment's calibrated spacing.
+const PIECE_SPACING_FACTORS: [f64; 18] = [
+    0.73, 0.76, 0.79, 0.82, 0.85, 0.88, 0.91, 0.94, 0.97, 1.03, 1.06, 1.09, 1.12, 1.15, 1.18, 1.21,
+    1.24, 1.27,
+];
+
+/// Per-piece scale fit: on pieces only 2–4 tiles wide whole lattice rows appear or vanish as the
+/// spacing changes, so one garment-wide spacing cannot bring every piece to scale 1. Pieces mesh
+/// independently inside their seam-matched boundary samples, so each piece whose own median scale
+/// misses by more than [`PIECE_SCALE_TOLERANCE`] is re-meshed inside the *same* boundary
+/// (seam sides stay matched) with the interior spacing (boundary row, lattice, band) scaled by
+/// each of [`PIECE_SPACING_FACTORS`], and keeps the candidate whose output median is closest to 1
+/// (a 1-D search; the output, not the mesh, is measured because smoothing moves sizes). The
+/// garment is then assembled again and kept only if its median is at least as close to 1.
+fn fit_pieces(
+    garment: &Garment,
+    group: &Group,
+    tile_mm: f64,
+    opts: &SixfoldOptions,
+    mesh_opts: &MeshOptions,
+    mut pieces: Vec<PieceMesh>,
+    (error, result): (f64, SixfoldResult),
+) -> Result<SixfoldResult, SixfoldError> {
+    let piece_error =
+        |pp: &PieceParam| (output_median_scale(std::slice::from_ref(pp), tile_mm) - 1.0).abs();
+    let misses: Vec<usize> = result
+        .parameterization
+        .pieces
+        .iter()
+        .enumerate()
+        .filter(|(_, pp)| piece_error(pp) > PIECE_SCALE_TOLERANCE)
+        .map(|(pi, _)| pi)
+        .collect();
+    if misses.is_empty() {
+        return Ok(result);
+    }
+    let edges = boundary_edges::fine_counts(garment, &pieces, opts.curve_tolerance_mm);
+    let refits: Vec<(usize, Option<PieceMesh>)> = misses
+        .par_iter()
+        .map(|&pi| {
+            // (scale error, conformal p95 of the piece's tiles, mesh; None = the current one).
+            let measure = |outcome: &assemble::PieceOutcome| {
+                let mut d = outcome.distortion_final.clone();
+                (piece_error(&outcome.param), assemble::weighted_percentile(&mut d, 0.95))
+            };
+            let mut candidates: Vec<(f64, f64, Option<PieceMesh>)> = Vec::new();
+            if let Ok(outcome) = assemble::piece(garment, pi, &pieces[pi], &edges[pi], opts) {
+                let (e, p95) = measure(&outcome);
+                candidates.push((e, p95, None));
+            }
+            for f in PIECE_SPACING_FACTORS {
+                let candidate_opts =
+                    MeshOptions { spacing_mm: mesh_opts.spacing_mm * f, ..*mesh_opts };
+                let Ok(pm) =
+                    unseam_mesh::remesh_piece_interior(garment, pi, &pieces[pi], &candidate_opts)
+                else {
+                    continue;
+                };
+                let Ok(outcome) = assemble::piece(garment, pi, &pm, &edges[pi], opts) else {
+                    continue;
+                };
+                let (e, p95) = measure(&outcome);
+                candidates.push((e, p95, Some(pm)));
+            }
+            // Within tolerance, the most equilateral tiles win; otherwise the closest scale.
+            let within = candidates.iter().any(|c| c.0 <= PIECE_SCALE_TOLERANCE);
+            let p95_now = candidates.first().map_or(f64::INFINITY, |c| c.1);
+            let key = |c: &(f64, f64, Option<PieceMesh>)| {
+                if within {
+                    if c.0 <= PIECE_SCALE_TOLERANCE { c.1 } else { f64::INFINITY }
+                } else {
+                    c.0 + PIECE_SHAPE_WEIGHT * (c.1 - p95_now).max(0.0)
+                }
+            };
+            let best = candidates.into_iter().min_by(|a, b| key(a).total_cmp(&key(b)));
+            (pi, best.and_then(|c| c.2))
+        })
+        .collect();
+    let mut changed = false;
+    for (pi, pm) in refits {
+        if let Some(pm) = pm {
+            pieces[pi] = pm;
+            changed = true;
+        }
+    }
+    if !changed {
+        return Ok(result);
+    }
+    let fitted = sixfold_on_mesh(garment, &pieces, group, tile_mm, opts)?;
+    let fitted_error = (output_median_scale(&fitted.parameterization.pieces, tile_mm) - 1.0).abs();
+    Ok(if fitted_error <= error { fitted } else { result })
 }
 
 fn check_inputs(tile_mm: f64, opts: &SixfoldOptions) -> Result<(), SixfoldError> {
