@@ -277,7 +277,9 @@ impl BoundaryEdges {
         for &k in list {
             let e = &self.edges[k as usize];
             let d = e.b - e.a;
-            let t = ((p - e.a).dot(d) / d.hypot2()).clamp(0.0, 1.0);
+            // The same arithmetic as the row scan (`crate::allowance_rows`), so both agree bit
+            // for bit.
+            let t = ((p - e.a).dot(d) * (1.0 / d.hypot2())).clamp(0.0, 1.0);
             let dist_sq = (p - e.a.lerp(e.b, t)).hypot2();
             // Lists are in increasing edge order: a strict `<` keeps the lowest index on ties.
             if dist_sq < best_sq || (best.is_none() && dist_sq <= best_sq) {

@@ -2,7 +2,8 @@
 //! no triangle covers, the nearest boundary edge within the reach — the same answer as
 //! [`BoundaryEdges::nearest`] per pixel, computed edge by edge instead of pixel by pixel.
 //!
-//! Each candidate edge (the edges listed for the grid row of cells the pixel row lies in) visits
+//! Only the gaps of the row — the runs of pixels no triangle covers — are visited. Each
+//! candidate edge (the edges listed for the grid row of cells the pixel row lies in) visits
 //! only the x-range where the row crosses its capsule — the points within the reach of the
 //! segment, a convex set, so its trace on a line is one interval: the union of the traces of the
 //! two end discs and of the band between them. A pixel therefore costs the few edges really near
@@ -11,8 +12,8 @@
 //! nearest-*segment* transform with the edge index and parameter the allowance needs, hence the
 //! hand-written loop.
 //!
-//! Exactness: per pixel the arithmetic (t = clamp((p − a)·d / |d|², 0, 1), dist² = |p − lerp(a,
-//! b, t)|²) and the tie rule (the first candidate within the reach is accepted, later ones only
+//! Exactness: per pixel the arithmetic (t = clamp((p − a)·d · (1/|d|²), 0, 1), dist² = |p −
+//! lerp(a, b, t)|²) and the tie rule (the first candidate within the reach is accepted, later ones only
 //! when strictly nearer; candidates in increasing edge order, so ties keep the lowest index) are
 //! those of `nearest`, and the intervals are computed for the reach plus one pixel, so every edge
 //! within the reach visits the pixel: the result is bit-identical to `nearest` (tested on every
@@ -48,14 +49,17 @@ impl RowNearest {
         RowNearest { best: vec![Best { edge: NONE, t: 0.0, dist_sq: 0.0 }; w] }
     }
 
-    /// Fill in the row of pixel centres at height `py`; pixels whose `covered` flag is set get
-    /// [`NONE`].
-    pub fn scan(&mut self, boundary: &BoundaryEdges, py: f64, covered: &[bool]) {
+    /// Fill in the row of pixel centres at height `py` for the pixels of `gaps` (sorted,
+    /// disjoint half-open runs `lo .. hi` that no triangle covers); the other pixels are left
+    /// untouched and must not be read.
+    pub fn scan(&mut self, boundary: &BoundaryEdges, py: f64, gaps: &[(usize, usize)]) {
         let w = self.best.len();
         let reach = boundary.reach_px;
         let reach_sq = reach * reach;
-        self.best.fill(Best { edge: NONE, t: 0.0, dist_sq: reach_sq });
-        if w == 0 || py < 0.0 || boundary.row_edges.is_empty() {
+        for &(lo, hi) in gaps {
+            self.best[lo..hi].fill(Best { edge: NONE, t: 0.0, dist_sq: reach_sq });
+        }
+        if w == 0 || gaps.is_empty() || py < 0.0 || boundary.row_edges.is_empty() {
             return;
         }
         let cy = ((py / boundary.cell_px) as usize).min(boundary.row_edges.len() - 1);
@@ -70,19 +74,20 @@ impl RowNearest {
             if i1 < i0 {
                 continue;
             }
+            let (i0, i1) = (i0 as usize, i1 as usize + 1);
             let d = e.b - e.a;
-            let len_sq = d.hypot2();
-            let (i0, i1) = (i0 as usize, i1 as usize);
-            let cells = self.best[i0..=i1].iter_mut().zip(&covered[i0..=i1]);
-            for (i, (best, &cov)) in (i0..).zip(cells) {
-                if cov {
-                    continue;
-                }
-                let p = Point::new(i as f64 + 0.5, py);
-                let t = ((p - e.a).dot(d) / len_sq).clamp(0.0, 1.0);
-                let dist_sq = (p - e.a.lerp(e.b, t)).hypot2();
-                if dist_sq < best.dist_sq || (best.edge == NONE && dist_sq <= best.dist_sq) {
-                    *best = Best { edge: k, t, dist_sq };
+            let inv_len_sq = 1.0 / d.hypot2();
+            // The gaps overlapping i0 .. i1: skip those ending before i0.
+            let first = gaps.partition_point(|g| g.1 <= i0);
+            for &(g0, g1) in gaps[first..].iter().take_while(|g| g.0 < i1) {
+                let (a, b) = (g0.max(i0), g1.min(i1));
+                for (i, best) in (a..).zip(&mut self.best[a..b]) {
+                    let p = Point::new(i as f64 + 0.5, py);
+                    let t = ((p - e.a).dot(d) * inv_len_sq).clamp(0.0, 1.0);
+                    let dist_sq = (p - e.a.lerp(e.b, t)).hypot2();
+                    if dist_sq < best.dist_sq || (best.edge == NONE && dist_sq <= best.dist_sq) {
+                        *best = Best { edge: k, t, dist_sq };
+                    }
                 }
             }
         }
@@ -160,24 +165,26 @@ mod tests {
             let p = prepare_piece(pp, gp.bounding_box(), &opts).expect("prepared");
             let w = p.frame.width_px as usize;
             let mut row = RowNearest::new(w);
-            // Mark a stripe as covered to check that covered pixels are skipped.
-            let covered: Vec<bool> = (0..w).map(|i| i % 7 == 3).collect();
+            // Gaps of 6 pixels between covered ones, to check that only gaps are visited.
+            let gaps: Vec<(usize, usize)> =
+                (0..w.div_ceil(7)).map(|g| (7 * g, (7 * g + 6).min(w))).collect();
             for j in 0..p.frame.height_px {
                 let py = j as f64 + 0.5;
-                row.scan(&p.boundary, py, &covered);
-                for (i, (&b, &cov)) in row.best.iter().zip(&covered).enumerate() {
+                row.best.fill(Best { edge: 7, t: 0.5, dist_sq: -1.0 });
+                row.scan(&p.boundary, py, &gaps);
+                for (i, &b) in row.best.iter().enumerate() {
+                    if i % 7 == 6 {
+                        assert_eq!(b.dist_sq, -1.0, "covered pixel ({i}, {j}) written");
+                        continue;
+                    }
                     let want = p.boundary.nearest(Point::new(i as f64 + 0.5, py));
                     let got = (b.edge != NONE).then(|| crate::Nearest {
                         edge: b.edge,
                         t: b.t,
                         dist: b.dist_sq.sqrt(),
                     });
-                    if cov {
-                        assert_eq!(got, None);
-                    } else {
-                        assert_eq!(got, want, "piece {} pixel ({i}, {j})", p.name);
-                        allowance_px += got.is_some() as usize;
-                    }
+                    assert_eq!(got, want, "piece {} pixel ({i}, {j})", p.name);
+                    allowance_px += got.is_some() as usize;
                 }
             }
         }

@@ -175,68 +175,86 @@ pub fn coverage_counts(piece: &PreparedPiece) -> Vec<u8> {
 }
 
 /// Sample a run of pixels of the row at height `py`, from column `x0`, under one affine map:
-/// pixel x0 + k gets the pattern point p0 + k·dx (p0 = the map at the run's first centre, per
-/// coordinate, the run contract of the sampler), the map's columns as the footprint, alpha 255
-/// (the print is opaque inside the cut piece whatever the tile's alpha).
+/// pixel x0 + k gets the pattern point p0 + k·dx (p0 = the map at the run's first centre; the run
+/// contract of [`Tile::sample_row`], which chooses the mip level once for the run), the map's
+/// columns as the footprint, alpha 255 (the print is opaque inside the cut piece whatever the
+/// tile's alpha).
 #[inline]
 fn sample_run(tile: &Tile, m: &UvMap, x0: usize, py: f64, out: &mut [[u8; 4]]) {
     let p0 = m.at(Point::new(x0 as f64 + 0.5, py));
-    for (k, o) in out.iter_mut().enumerate() {
-        let kf = k as f64;
-        let p = Point::new(p0.x + m.dx.x * kf, p0.y + m.dx.y * kf);
-        let c = tile.sample(p, m.dx, m.dy);
-        *o = [c[0], c[1], c[2], 255];
+    tile.sample_row(p0, m.dx, m.dx, m.dy, out);
+    for o in out {
+        o[3] = 255;
     }
 }
 
-/// Colour the allowance pixels of one row from its nearest-edge scan: the cut-line rim, runs of
-/// pixels nearest to the inside of one edge (that edge's map, one sampler run), and corner pixels
-/// (the blended map, one by one). Returns how many pixels it coloured.
+/// Colour the allowance pixels of one row from its nearest-edge scan over the row's `gaps`: the
+/// cut-line rim, runs of pixels nearest to the inside of one edge (that edge's map, one sampler
+/// run), and corner pixels (the blended map, one by one). Returns how many pixels it coloured.
 fn allowance_row(
     piece: &PreparedPiece,
     tile: &Tile,
     near: &RowNearest,
+    gaps: &[(usize, usize)],
     cut_from_sq: f64,
     py: f64,
     row: &mut [[u8; 4]],
 ) -> u64 {
-    let w = row.len();
     let b = &near.best;
     let edge_run = |i: usize, e: u32| {
         b[i].edge == e && b[i].t > 0.0 && b[i].t < 1.0 && b[i].dist_sq < cut_from_sq
     };
     let mut count = 0;
-    let mut i = 0;
-    while i < w {
-        let e = b[i].edge;
-        if e == NONE_EDGE {
-            i += 1;
-            continue;
-        }
-        if b[i].dist_sq >= cut_from_sq {
-            row[i] = CUT_LINE;
+    for &(lo, hi) in gaps {
+        let mut i = lo;
+        while i < hi {
+            let e = b[i].edge;
+            if e == NONE_EDGE {
+                i += 1;
+                continue;
+            }
+            if b[i].dist_sq >= cut_from_sq {
+                row[i] = CUT_LINE;
+                count += 1;
+                i += 1;
+                continue;
+            }
+            if edge_run(i, e) {
+                let mut j = i + 1;
+                while j < hi && edge_run(j, e) {
+                    j += 1;
+                }
+                sample_run(tile, &piece.boundary.edges[e as usize].map, i, py, &mut row[i..j]);
+                count += (j - i) as u64;
+                i = j;
+                continue;
+            }
+            let p = Point::new(i as f64 + 0.5, py);
+            let n = Nearest { edge: e, t: b[i].t, dist: b[i].dist_sq.sqrt() };
+            let m = piece.boundary.extension(p, n);
+            sample_run(tile, &m, i, py, &mut row[i..=i]);
             count += 1;
             i += 1;
-            continue;
         }
-        if edge_run(i, e) {
-            let mut j = i + 1;
-            while j < w && edge_run(j, e) {
-                j += 1;
-            }
-            sample_run(tile, &piece.boundary.edges[e as usize].map, i, py, &mut row[i..j]);
-            count += (j - i) as u64;
-            i = j;
-            continue;
-        }
-        let p = Point::new(i as f64 + 0.5, py);
-        let n = Nearest { edge: e, t: b[i].t, dist: b[i].dist_sq.sqrt() };
-        let m = piece.boundary.extension(p, n);
-        sample_run(tile, &m, i, py, &mut row[i..=i]);
-        count += 1;
-        i += 1;
     }
     count
+}
+
+/// The runs `lo .. hi` of transparent pixels of `row` (the ones no triangle covered), into `gaps`.
+fn find_gaps(row: &[[u8; 4]], gaps: &mut Vec<(usize, usize)>) {
+    gaps.clear();
+    let mut i = 0;
+    while i < row.len() {
+        if row[i][3] != 0 {
+            i += 1;
+            continue;
+        }
+        let lo = i;
+        while i < row.len() && row[i][3] == 0 {
+            i += 1;
+        }
+        gaps.push((lo, i));
+    }
 }
 
 /// Render band `band` (rows `band·band_rows ..`) into RGBA8 straight-alpha bytes: triangle runs
@@ -265,15 +283,13 @@ fn render_band(
     let cut_from_sq =
         if cut_w > 0.0 { (piece.allowance_px - cut_w).max(0.0).powi(2) } else { f64::INFINITY };
     let mut near = RowNearest::new(w);
-    let mut covered = vec![false; w];
+    let mut gaps = Vec::new();
     for (r, row) in rgba.chunks_exact_mut(w.max(1)).enumerate() {
         let py = (y0 as usize + r) as f64 + 0.5;
-        for (c, px) in covered.iter_mut().zip(row.iter()) {
-            *c = px[3] != 0;
-        }
-        stats.inside_px += covered.iter().filter(|&&c| c).count() as u64;
-        near.scan(&piece.boundary, py, &covered);
-        stats.allowance_px += allowance_row(piece, tile, &near, cut_from_sq, py, row);
+        find_gaps(row, &mut gaps);
+        stats.inside_px += (w - gaps.iter().map(|g| g.1 - g.0).sum::<usize>()) as u64;
+        near.scan(&piece.boundary, py, &gaps);
+        stats.allowance_px += allowance_row(piece, tile, &near, &gaps, cut_from_sq, py, row);
     }
     let mut bytes = rgba.into_flattened();
     if let Some(m) = marks {
