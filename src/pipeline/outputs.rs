@@ -78,11 +78,30 @@ impl Out<'_> {
     }
 }
 
+/// The pieces as rendered at print resolution, and the layout: what every output stage shares.
+struct Plan<'a> {
+    ctx: &'a Context<'a>,
+    out: Out<'a>,
+    opts: render::RasterOptions,
+    prepared: Vec<render::PreparedPiece>,
+    stems: Vec<String>,
+    layout: render::Layout,
+}
+
+/// Files written by one output stage (in writing order) and its stages' timings.
+type StageFiles = Result<(Vec<PathBuf>, Vec<(String, f64)>)>;
+
 /// Render, export, measure and write everything.
+///
+/// After the layout, the output stages depend only on it and on the prepared pieces, so they run
+/// side by side on the thread pool (pieces + layout.pdf; layout.png; 3D; preview and the small
+/// files; the metrics): the serial parts of one (a PNG stream, the PDF assembly, the glb, file
+/// writes) overlap the parallel parts of the others. Every file's bytes are the same whatever
+/// the schedule; files and timings are listed in a fixed order. The report comes last, since it
+/// holds the timings.
 pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
     let job = ctx.job;
     let out = Out { dir: ctx.out_dir, inputs: &ctx.inputs };
-    let mut files = Vec::new();
     let opts = render::RasterOptions {
         dpi: job.dpi,
         allowance_mm: job.allowance_mm,
@@ -104,36 +123,103 @@ pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
     }
     stages.finish(s);
 
-    let s = stages.start("pieces", prepared.len() as u64);
-    let printed: Vec<Result<(PathBuf, render::PdfImage)>> = prepared
+    let plan = Plan { ctx, out, opts, prepared, stems, layout };
+    let shared: &Stages = stages;
+    let ((print, (layout_png, three_d)), (small, metrics)) = rayon::join(
+        || {
+            rayon::join(
+                || print_files(&plan, shared),
+                || rayon::join(|| layout_png_file(&plan, shared), || three_d_files(&plan, shared)),
+            )
+        },
+        || {
+            rayon::join(
+                || preview_files(&plan, shared),
+                || {
+                    let s = shared.start("metrics", 0);
+                    let m = unseam_metrics::evaluate(ctx.garment, ctx.param, ctx.group);
+                    (m, s.end())
+                },
+            )
+        },
+    );
+    let mut files = Vec::new();
+    for stage in [print, layout_png, three_d, small] {
+        let (f, timings) = stage?;
+        files.extend(f);
+        for t in timings {
+            stages.record(t);
+        }
+    }
+    let (metrics, metrics_time) = metrics;
+    stages.record(metrics_time);
+
+    let s = stages.start("report", 0);
+    let metrics_line = unseam_metrics::metrics_summary(&metrics);
+    let timings = stages.timings().to_vec();
+    let settings = serde_json::json!({
+        "job": job,
+        "layout": &plan.layout,
+    });
+    let run =
+        unseam_metrics::RunInfo { timings_s: timings, warnings: ctx.warnings.clone(), settings };
+    for (rel, bytes) in
+        unseam_metrics::report_files(ctx.garment, ctx.param, ctx.group, ctx.tile, &metrics, &run)
+    {
+        files.push(plan.out.put(&rel, &bytes)?);
+    }
+    stages.finish(s);
+    Ok(Written { layout: plan.layout, files, metrics_line })
+}
+
+/// `pieces/<name>.png` at print resolution, then `layout.pdf` from the same rows.
+fn print_files(plan: &Plan, stages: &Stages) -> StageFiles {
+    let ctx = plan.ctx;
+    let s = stages.start("pieces", plan.prepared.len() as u64);
+    let printed: Vec<Result<(PathBuf, render::PdfImage)>> = plan
+        .prepared
         .par_iter()
         .enumerate()
         .map(|(i, p)| {
             let marks = (ctx.marks == render::Marks::Full)
                 .then(|| render::PieceMarks::new(ctx.garment, i, p));
             let pr = render::render_print(p, ctx.tile, marks.as_ref(), true)?;
-            let rel = out.put(Path::new("pieces").join(format!("{}.png", stems[i])), &pr.png)?;
+            let rel = plan
+                .out
+                .put(Path::new("pieces").join(format!("{}.png", plan.stems[i])), &pr.png)?;
             s.tick();
             let pdf = pr.pdf.context("the PDF image streams were not produced")?;
             Ok((rel, pdf))
         })
         .collect();
+    let mut files = Vec::with_capacity(printed.len() + 1);
     let mut images = Vec::with_capacity(printed.len());
     for r in printed {
         let (rel, img) = r?;
         files.push(rel);
         images.push(img);
     }
-    stages.finish(s);
-
-    let s = stages.start("layout files", 0);
+    let pieces_time = s.end();
+    let s = stages.start("layout pdf", 0);
     let refs: Vec<&render::PdfImage> = images.iter().collect();
-    files.push(out.put("layout.pdf", &render::layout_pdf(&layout, &refs))?);
-    drop(images);
-    let png = render::layout_png(ctx.garment, ctx.param, ctx.tile, &layout, job.allowance_mm)?;
-    files.push(out.put("layout.png", &png)?);
-    stages.finish(s);
+    files.push(plan.out.put("layout.pdf", &render::layout_pdf(&plan.layout, &refs))?);
+    Ok((files, vec![pieces_time, s.end()]))
+}
 
+/// `layout.png`.
+fn layout_png_file(plan: &Plan, stages: &Stages) -> StageFiles {
+    let ctx = plan.ctx;
+    let s = stages.start("layout png", 0);
+    let png =
+        render::layout_png(ctx.garment, ctx.param, ctx.tile, &plan.layout, ctx.job.allowance_mm)?;
+    let files = vec![plan.out.put("layout.png", &png)?];
+    Ok((files, vec![s.end()]))
+}
+
+/// `garment.obj`, `garment.mtl` and `garment.glb` with its textures.
+fn three_d_files(plan: &Plan, stages: &Stages) -> StageFiles {
+    let (ctx, job, out, prepared) = (plan.ctx, plan.ctx.job, &plan.out, &plan.prepared);
+    let mut files = Vec::new();
     let s = stages.start("3d", 0);
     let mesh_of = |name: &str| ctx.param.pieces.iter().find(|p| p.name == name);
     let mut export = Vec::new();
@@ -142,8 +228,8 @@ pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
         export.push(render::ExportPiece {
             mesh,
             frame: p.frame,
-            placed: &layout.placed[i],
-            file_stem: &stems[i],
+            placed: &plan.layout.placed[i],
+            file_stem: &plan.stems[i],
         });
     }
     let (obj, mtl) = render::garment_obj(&export, "garment.mtl");
@@ -158,7 +244,7 @@ pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
             let f = prepared[i].frame;
             let longest_mm = f.width_mm().max(f.height_mm());
             let dpi = job.dpi.min(TEXTURE_MAX_PX * render::MM_PER_INCH / longest_mm);
-            let o = render::RasterOptions { dpi, ..opts };
+            let o = render::RasterOptions { dpi, ..plan.opts };
             let mesh = mesh_of(&gp.name).context("a piece without a mesh")?;
             let tp = render::prepare_piece(mesh, gp.bounding_box(), &o)?;
             let marks = (ctx.marks == render::Marks::Full)
@@ -180,10 +266,15 @@ pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
         })
         .collect();
     files.push(out.put("garment.glb", &render::garment_glb(&glb_pieces))?);
-    stages.finish(s);
+    Ok((files, vec![s.end()]))
+}
 
+/// `preview.png`, `parameterization.json`, `garment.unseam.json` and `job.toml`.
+fn preview_files(plan: &Plan, stages: &Stages) -> StageFiles {
+    let (ctx, out) = (plan.ctx, &plan.out);
+    let mut files = Vec::new();
     let s = stages.start("preview", 0);
-    let png = render::preview_png(ctx.garment, ctx.param, ctx.tile, job.allowance_mm)?;
+    let png = render::preview_png(ctx.garment, ctx.param, ctx.tile, ctx.job.allowance_mm)?;
     files.push(out.put("preview.png", &png)?);
     files.push(out.put(
         "parameterization.json",
@@ -192,24 +283,6 @@ pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
     files.push(
         out.put("garment.unseam.json", unseam_garment::write_native(ctx.garment).as_bytes())?,
     );
-    files.push(out.put("job.toml", job.absolute().to_toml()?.as_bytes())?);
-    stages.finish(s);
-
-    let s = stages.start("metrics", 0);
-    let metrics = unseam_metrics::evaluate(ctx.garment, ctx.param, ctx.group);
-    let metrics_line = unseam_metrics::metrics_summary(&metrics);
-    let timings = stages.timings().to_vec();
-    let settings = serde_json::json!({
-        "job": job,
-        "layout": &layout,
-    });
-    let run =
-        unseam_metrics::RunInfo { timings_s: timings, warnings: ctx.warnings.clone(), settings };
-    for (rel, bytes) in
-        unseam_metrics::report_files(ctx.garment, ctx.param, ctx.group, ctx.tile, &metrics, &run)
-    {
-        files.push(out.put(&rel, &bytes)?);
-    }
-    stages.finish(s);
-    Ok(Written { layout, files, metrics_line })
+    files.push(out.put("job.toml", ctx.job.absolute().to_toml()?.as_bytes())?);
+    Ok((files, vec![s.end()]))
 }

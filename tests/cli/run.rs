@@ -445,3 +445,44 @@ fn demo_writes_the_files_and_says_what_to_open() {
     assert!(stdout(&o).contains("report.html"), "{}", stdout(&o));
     assert!(out.join("preview.png").is_file() && out.join("layout.pdf").is_file());
 }
+
+/// Every file of a run with marks, except the two that hold wall times (report.json,
+/// report.html), is byte-identical with 1 and with 3 worker threads: bands, pieces and output
+/// stages run in parallel, but no byte depends on the schedule.
+#[test]
+fn outputs_do_not_depend_on_the_thread_count() {
+    let run = |threads: &str| {
+        let out = temp_dir(&format!("threads-{threads}"));
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_unseam"))
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["run".as_ref(), data("garmentcode/tshirt.json").as_os_str()])
+            .args(["--pattern", "builtin:p6m", "--dpi", "60", "--marks", "full", "-q", "-o"])
+            .arg(&out)
+            .output()
+            .expect("unseam starts");
+        assert!(o.status.success(), "{threads} threads: {}", stderr(&o));
+        out
+    };
+    let (one, three) = (run("1"), run("3"));
+    let mut compared = 0;
+    let mut stack = vec![PathBuf::new()];
+    while let Some(rel) = stack.pop() {
+        for entry in std::fs::read_dir(one.join(&rel)).expect("output folder") {
+            let name = rel.join(entry.expect("entry").file_name());
+            if one.join(&name).is_dir() {
+                stack.push(name);
+                continue;
+            }
+            if name == Path::new("report.json") || name == Path::new("report.html") {
+                continue;
+            }
+            let a = std::fs::read(one.join(&name)).expect("one thread");
+            let b = std::fs::read(three.join(&name))
+                .unwrap_or_else(|e| panic!("{} missing with 3 threads: {e}", name.display()));
+            assert!(a == b, "{} differs between 1 and 3 threads", name.display());
+            compared += 1;
+        }
+    }
+    // 8 pieces, layout.pdf/png, obj, mtl, glb, preview, 3 json/toml, strips, heat maps.
+    assert!(compared >= 20, "only {compared} files compared");
+}
