@@ -20,6 +20,7 @@
 //! tshirt piece).
 
 use crate::allowance::BoundaryEdges;
+use crate::rasterize::{ceil_i64, floor_i64};
 use kurbo::Point;
 
 /// No edge within the reach (or the pixel is covered by a triangle).
@@ -69,8 +70,8 @@ impl RowNearest {
                 continue;
             };
             // Pixels whose centre i + ½ lies in [lo, hi].
-            let i0 = (lo - 0.5).ceil().max(0.0);
-            let i1 = (hi - 0.5).floor().min(w as f64 - 1.0);
+            let i0 = ceil_i64(lo - 0.5).max(0);
+            let i1 = floor_i64(hi - 0.5).min(w as i64 - 1);
             if i1 < i0 {
                 continue;
             }

@@ -197,7 +197,29 @@ impl PieceMarks {
     /// Draw onto one band of straight-alpha RGBA8 rows (`w` × `h`, first row `y0`). Pixels whose
     /// alpha is 0 (outside the cut line) stay transparent; the others stay opaque.
     pub fn draw_band(&self, rgba: &mut [u8], w: u32, h: u32, y0: u32) {
-        let outside: Vec<bool> = rgba.chunks_exact(4).map(|p| p[3] == 0).collect();
+        let hits = |path: &tiny_skia::Path| {
+            let b = path.bounds();
+            b.bottom() >= y0 as f32 && b.top() <= (y0 + h) as f32
+        };
+        if !self.fills.iter().any(|(p, _)| hits(p)) {
+            return;
+        }
+        // The transparent runs (start, end) in pixels, to clear again after drawing.
+        let mut outside = Vec::new();
+        let mut run: Option<usize> = None;
+        for (k, px) in rgba.chunks_exact(4).enumerate() {
+            match (px[3] == 0, run) {
+                (true, None) => run = Some(k),
+                (false, Some(start)) => {
+                    outside.push((start, k));
+                    run = None;
+                }
+                _ => {}
+            }
+        }
+        if let Some(start) = run {
+            outside.push((start, rgba.len() / 4));
+        }
         // Opaque pixels are their own premultiplied form and transparent ones are all zero, so
         // the band is a valid premultiplied pixmap as it is.
         let Some(mut pm) = PixmapMut::from_bytes(rgba, w, h) else {
@@ -205,16 +227,12 @@ impl PieceMarks {
         };
         let tr = Transform::from_translate(0.0, -(y0 as f32));
         for (path, c) in &self.fills {
-            let b = path.bounds();
-            if b.bottom() < y0 as f32 || b.top() > (y0 + h) as f32 {
-                continue;
+            if hits(path) {
+                pm.fill_path(path, &paint(*c), FillRule::Winding, tr, None);
             }
-            pm.fill_path(path, &paint(*c), FillRule::Winding, tr, None);
         }
-        for (px, out) in rgba.chunks_exact_mut(4).zip(outside) {
-            if out {
-                px.copy_from_slice(&[0, 0, 0, 0]);
-            }
+        for (a, b) in outside {
+            rgba[4 * a..4 * b].fill(0);
         }
     }
 }

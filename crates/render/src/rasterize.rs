@@ -71,6 +71,21 @@ fn covers(a: Point, b: Point, p: Point) -> bool {
     }
 }
 
+/// ⌊v⌋ as an integer (saturating; NaN → 0) without a libm call: the target has no rounding
+/// instruction by default, and `f64::floor` is then a function call per use.
+#[inline]
+pub(crate) fn floor_i64(v: f64) -> i64 {
+    let i = v as i64;
+    if (i as f64) > v { i.saturating_sub(1) } else { i }
+}
+
+/// ⌈v⌉ as an integer (saturating; NaN → 0), like [`floor_i64`].
+#[inline]
+pub(crate) fn ceil_i64(v: f64) -> i64 {
+    let i = v as i64;
+    if (i as f64) < v { i.saturating_add(1) } else { i }
+}
+
 /// Call `span(r, lo, hi)` for every row `y0 + r` of the band (`h` rows, `w` wide) with the
 /// pixels `lo .. hi` whose centres triangle `tri` covers under the fill rule. A triangle is
 /// convex and the rule is a half-open side test per edge, so the covered pixels of a row are one
@@ -87,10 +102,10 @@ fn for_each_span(
     let x_hi = c0.x.max(c1.x).max(c2.x);
     let y_lo = c0.y.min(c1.y).min(c2.y);
     let y_hi = c0.y.max(c1.y).max(c2.y);
-    let i0 = (x_lo - 0.5).ceil().max(0.0) as i64;
-    let i1 = ((x_hi - 0.5).floor() as i64).min(w as i64 - 1);
-    let j0 = ((y_lo - 0.5).ceil() as i64).max(y0 as i64);
-    let j1 = ((y_hi - 0.5).floor() as i64).min(y0 as i64 + h as i64 - 1);
+    let i0 = ceil_i64(x_lo - 0.5).max(0);
+    let i1 = floor_i64(x_hi - 0.5).min(w as i64 - 1);
+    let j0 = ceil_i64(y_lo - 0.5).max(y0 as i64);
+    let j1 = floor_i64(y_hi - 0.5).min(y0 as i64 + h as i64 - 1);
     if i1 < i0 || j1 < j0 {
         return;
     }
@@ -136,8 +151,8 @@ fn for_each_span(
             }
             // Centres more than a pixel inside both ends are inside by far more than any
             // rounding of x0; the ones near the ends get the exact test.
-            let s_lo = ((lo - 0.5).ceil() as i64).max(i0);
-            let s_hi = ((hi - 0.5).floor() as i64).min(i1);
+            let s_lo = ceil_i64(lo - 0.5).max(i0);
+            let s_hi = floor_i64(hi - 0.5).min(i1);
             let (a, b) = ((s_lo - 1).max(i0), (s_hi + 1).min(i1));
             if b < a {
                 continue;
@@ -341,4 +356,20 @@ pub fn rasterize_to_rgba(
         Ok(())
     })?;
     Ok((out, stats))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ceil_i64, floor_i64};
+
+    #[test]
+    fn integer_floor_and_ceil_match_libm() {
+        for v in [-2.5, -2.0, -1e-300, -0.0, 0.0, 0.4999, 0.5, 1.0, 7.25, 1e15 + 0.5, -1e15 - 0.5] {
+            assert_eq!(floor_i64(v), v.floor() as i64, "floor {v}");
+            assert_eq!(ceil_i64(v), v.ceil() as i64, "ceil {v}");
+        }
+        assert_eq!(floor_i64(f64::INFINITY), i64::MAX);
+        assert_eq!(ceil_i64(f64::NEG_INFINITY), i64::MIN);
+        assert_eq!(floor_i64(f64::NAN), 0);
+    }
 }
