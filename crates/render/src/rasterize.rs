@@ -1,11 +1,14 @@
 //! The rasterizer: one piece image, RGBA8, streamed in row bands.
 //!
-//! Per band, every triangle binned there writes its index into the pixels whose centres it covers;
-//! then every pixel takes its pattern point from its triangle's affine map (= barycentric
-//! interpolation of the corner pattern points) and its colour from [`Tile::sample`] with that
-//! map's columns as the footprint. A pixel covered by no triangle but within the allowance of the
-//! boundary takes the extended map of the nearest boundary edge ([`crate::allowance`]); any other
-//! pixel is transparent. So alpha is 255 exactly on the cut piece and 0 elsewhere.
+//! Per band, every triangle binned there finds, per row, the run of pixels whose centres it
+//! covers and samples the whole run in one [`Tile::sample_row`] call under its affine map
+//! (= barycentric interpolation of the corner pattern points, set up once per triangle): the
+//! pattern point steps by the map's x column along the run, and the footprint (the map's columns)
+//! picks the mip level once per run. Then, row by row, the pixels no triangle covered (the row's
+//! gaps) get the nearest boundary edge within the allowance from one scan of the row
+//! ([`crate::allowance_rows`]) and take that edge's extended map ([`crate::allowance`]) — again as
+//! runs where consecutive pixels share an edge; any other pixel is transparent. So alpha is 255
+//! exactly on the cut piece and 0 elsewhere.
 //!
 //! Fill rule: a pixel centre strictly inside a triangle is covered by it; one exactly on an edge
 //! a→b is covered when d = b − a has d.y > 0, or d.y = 0 and d.x < 0. That is the test for the
@@ -15,8 +18,9 @@
 //! `orient2d` predicate (which is antisymmetric, so the two triangles of a shared edge agree).
 //!
 //! Bands are rendered in parallel (rayon) a few at a time and handed to the sink in order, so
-//! memory holds `2 × threads` bands (4 bytes of triangle index + 4 of colour per pixel) however
-//! large the image is.
+//! memory holds `2 × threads` bands (4 bytes of colour per pixel plus one row of scratch) however
+//! large the image is; every band is a pure function of the piece, so the bytes do not depend on
+//! the thread count.
 
 use crate::allowance::Nearest;
 use crate::allowance_rows::{NONE as NONE_EDGE, RowNearest};
