@@ -38,6 +38,10 @@ pub struct Args {
     /// Use a tile even if it fails its group's symmetry check.
     #[arg(long)]
     pub force_symmetry: bool,
+    /// Method `shape`: seams as transfer functions (`transfer`) or pinned (`fixed`, the
+    /// thesis's comparison variant) [default: transfer].
+    #[arg(long)]
+    pub seams: Option<String>,
     /// Read the settings from a TOML job file (flags given as well override it).
     #[arg(long)]
     pub job: Option<PathBuf>,
@@ -78,6 +82,7 @@ fn job_from(a: &Args) -> Result<Job> {
                 fabric_width_mm: pipeline::job::DEFAULT_FABRIC_WIDTH_MM,
                 marks: "full".into(),
                 force_symmetry: false,
+                seams: "transfer".into(),
             }
         }
     };
@@ -107,6 +112,9 @@ fn job_from(a: &Args) -> Result<Job> {
     }
     if let Some(m) = &a.marks {
         job.marks = m.clone();
+    }
+    if let Some(m) = &a.seams {
+        job.seams = m.clone();
     }
     job.force_symmetry |= a.force_symmetry;
     Ok(job)
@@ -145,6 +153,7 @@ pub fn demo(args: DemoArgs) -> Result<ExitCode> {
         fabric_width_mm: pipeline::job::DEFAULT_FABRIC_WIDTH_MM,
         marks: "full".into(),
         force_symmetry: false,
+        seams: "transfer".into(),
     };
     let summary = pipeline::run(&job, None, &args.out, args.quiet)?;
     print_summary(&summary);

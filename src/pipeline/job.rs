@@ -71,6 +71,14 @@ pub struct Job {
     /// Accept a tile that fails its declared group's symmetry check.
     #[serde(default)]
     pub force_symmetry: bool,
+    /// Method `shape` only: `transfer` (seam partners one unknown up to the seam's transfer,
+    /// thesis 5.5.2) or `fixed` (seam vertices pinned, the thesis's comparison variant).
+    #[serde(default = "default_seams")]
+    pub seams: String,
+}
+
+fn default_seams() -> String {
+    "transfer".into()
 }
 
 impl Job {
@@ -116,6 +124,9 @@ impl Job {
         positive(self.fabric_width_mm, "--fabric-width-mm")?;
         if self.dpi > 1200.0 {
             bail!("--dpi {} is above 1200; fabric printers take 150–300", self.dpi);
+        }
+        if !["transfer", "fixed"].contains(&self.seams.as_str()) {
+            bail!("--seams must be 'transfer' or 'fixed', got '{}'", self.seams);
         }
         if !(self.allowance_mm.is_finite() && (0.0..=100.0).contains(&self.allowance_mm)) {
             bail!("--allowance-mm must be in 0..=100 mm, got {}", self.allowance_mm);

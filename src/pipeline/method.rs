@@ -19,25 +19,37 @@ pub fn best_method(group: GroupName) -> &'static str {
     }
 }
 
-/// Run method `name` (already resolved from `auto`).
+/// Run method `name` (already resolved from `auto`). Returns the parameterization and the
+/// method's warnings (e.g. seams it could not make continuous, and why).
 pub fn parameterize(
     name: &str,
     garment: &Garment,
     group: &Group,
     tile_mm: f64,
-) -> Result<Parameterization> {
+    seams: &str,
+) -> Result<(Parameterization, Vec<String>)> {
     match name {
         "naive" => {
             let mesh = unseam_mesh::mesh_garment(garment, &unseam_mesh::MeshOptions::default())?;
-            Ok(unseam_methods::naive::naive(garment, &mesh, group, tile_mm))
+            Ok((unseam_methods::naive::naive(garment, &mesh, group, tile_mm), Vec::new()))
         }
         "sixfold" => {
             let opts = unseam_methods::sixfold::SixfoldOptions::default();
-            Ok(unseam_methods::sixfold::sixfold(garment, group, tile_mm, &opts)?.parameterization)
+            let r = unseam_methods::sixfold::sixfold(garment, group, tile_mm, &opts)?;
+            Ok((r.parameterization, Vec::new()))
         }
         "shape" => {
-            let opts = unseam_methods::shape::ShapeOptions::default();
-            Ok(unseam_methods::shape::shape(garment, group, tile_mm, &opts)?.parameterization)
+            use unseam_methods::shape::{SeamMode, ShapeOptions};
+            let seams = if seams == "fixed" { SeamMode::Fixed } else { SeamMode::Transfer };
+            let opts = ShapeOptions { seams, ..ShapeOptions::default() };
+            let r = unseam_methods::shape::shape(garment, group, tile_mm, &opts)?;
+            let warnings = r
+                .report
+                .unmatched_seams
+                .iter()
+                .map(|u| format!("seam {} ~ {} is not continuous: {}", u.a, u.b, u.reason))
+                .collect();
+            Ok((r.parameterization, warnings))
         }
         other => bail!("unknown method '{other}'; expected one of: auto, {}", METHODS.join(", ")),
     }

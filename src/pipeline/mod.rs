@@ -60,10 +60,12 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
         );
     };
     let s = stages.start("method", 0);
-    let param = method::parameterize(&method_name, &loaded.garment, &group, job.tile_mm)?;
+    let (param, method_warnings) =
+        method::parameterize(&method_name, &loaded.garment, &group, job.tile_mm, &job.seams)?;
     stages.finish(s);
     let mut warnings: Vec<String> = loaded.warnings.iter().map(|w| w.to_string()).collect();
     warnings.extend(tile_warnings);
+    warnings.extend(method_warnings);
     let ctx = outputs::Context {
         job,
         garment: &loaded.garment,

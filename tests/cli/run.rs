@@ -486,3 +486,60 @@ fn outputs_do_not_depend_on_the_thread_count() {
     // 8 pieces, layout.pdf/png, obj, mtl, glb, preview, 3 json/toml, strips, heat maps.
     assert!(compared >= 20, "only {compared} files compared");
 }
+
+/// `--seams fixed` reaches the shape method and changes its result; a bad value is refused with
+/// exit 2; and seams a method cannot make continuous (right-to-wrong collar seams under p4, which
+/// has no reflections) are named in the run's warnings, on stderr and in report.json.
+#[test]
+fn shape_seam_mode_flag_and_unmatched_seams_are_reported() {
+    let tube = crate::util::root().join("examples/tube.unseam.json");
+    let run = |name: &str, extra: &[&str]| {
+        let out = temp_dir(name);
+        let mut args: Vec<std::ffi::OsString> = vec![
+            "run".into(),
+            tube.clone().into(),
+            "--pattern".into(),
+            "builtin:p4".into(),
+            "--dpi".into(),
+            "20".into(),
+            "-q".into(),
+            "-o".into(),
+            out.clone().into(),
+        ];
+        args.extend(extra.iter().map(|s| s.into()));
+        (unseam(args), out)
+    };
+    let (o, transfer) = run("seams-transfer", &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (o, fixed) = run("seams-fixed", &["--seams", "fixed"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let uv = |d: &Path| std::fs::read(d.join("parameterization.json")).unwrap_or_default();
+    assert_ne!(uv(&transfer), uv(&fixed), "--seams fixed must change the shape map");
+    let job = std::fs::read_to_string(fixed.join("job.toml")).unwrap_or_default();
+    assert!(job.contains("seams = \"fixed\""), "job.toml must record the seam mode: {job}");
+    let (o, _) = run("seams-bad", &["--seams", "glued"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--seams must be 'transfer' or 'fixed', got 'glued'"),
+        "{}",
+        stderr(&o)
+    );
+
+    let out = temp_dir("lapel-p4");
+    let o = unseam([
+        "run".as_ref(),
+        data("garmentcode/shirt_lapel.json").as_os_str(),
+        "--pattern".as_ref(),
+        "builtin:p4".as_ref(),
+        "--dpi".as_ref(),
+        "20".as_ref(),
+        "-q".as_ref(),
+        "-o".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let said = format!("{}{}", stdout(&o), stderr(&o));
+    assert_eq!(said.matches("is not continuous").count(), 4, "{said}");
+    let report = std::fs::read_to_string(out.join("report.json")).unwrap_or_default();
+    assert_eq!(report.matches("is not continuous").count(), 4);
+}
