@@ -22,7 +22,27 @@ struct Cli {
     command: cli::Command,
 }
 
+/// `unseam … | head` closes stdout early; Rust's `println!` then panics with "Broken pipe".
+/// That is not an error of ours or the user's: exit quietly, as Unix tools do, instead of
+/// printing a backtrace. Every other panic keeps the default report.
+fn quiet_on_broken_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let text = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| info.payload().downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if text.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default(info);
+    }));
+}
+
 fn main() -> ExitCode {
+    quiet_on_broken_pipe();
     let cli = Cli::parse();
     match cli::run(cli.command) {
         Ok(code) => code,

@@ -18,19 +18,19 @@ pub struct Args {
     #[arg(long)]
     pub group: Option<String>,
     /// Printed length of the tile's first lattice vector, mm [default: 60].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub tile_mm: Option<f64>,
     /// Method: auto, naive, sixfold, shape [default: auto = best for the group].
     #[arg(long)]
     pub method: Option<String>,
     /// Print resolution [default: 150].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub dpi: Option<f64>,
     /// Seam allowance, mm [default: 10].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub allowance_mm: Option<f64>,
     /// Fabric roll width, mm [default: 1067 = 42"].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub fabric_width_mm: Option<f64>,
     /// Marks overlay: full or none [default: full].
     #[arg(long)]

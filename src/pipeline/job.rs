@@ -125,6 +125,17 @@ impl Job {
         if self.dpi > 1200.0 {
             bail!("--dpi {} is above 1200; fabric printers take 150–300", self.dpi);
         }
+        // A tile must cover a few printed pixels, or the print is only aliasing.
+        let tile_px = self.tile_mm * self.dpi / 25.4;
+        if tile_px < 8.0 {
+            bail!(
+                "--tile-mm {} is only {tile_px:.1} px at {} dpi; a printed tile needs at least 8 px \
+                 (--tile-mm {:.1} or more at this dpi)",
+                self.tile_mm,
+                self.dpi,
+                8.0 * 25.4 / self.dpi
+            );
+        }
         if !["transfer", "fixed"].contains(&self.seams.as_str()) {
             bail!("--seams must be 'transfer' or 'fixed', got '{}'", self.seams);
         }

@@ -40,6 +40,13 @@ pub struct Summary {
 pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> Result<Summary> {
     let t0 = std::time::Instant::now();
     job.check()?;
+    if out_dir.exists() && !out_dir.is_dir() {
+        bail!(
+            "output folder {} is an existing file, not a folder; give -o a folder (it is created \
+             if missing)",
+            out_dir.display()
+        );
+    }
     let marks: unseam_render::Marks = job.marks.parse().map_err(|e: String| anyhow::anyhow!(e))?;
     let mut stages = progress::Stages::new(quiet);
     let s = stages.start("garment", 0);

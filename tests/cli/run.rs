@@ -543,3 +543,55 @@ fn shape_seam_mode_flag_and_unmatched_seams_are_reported() {
     let report = std::fs::read_to_string(out.join("report.json")).unwrap_or_default();
     assert_eq!(report.matches("is not continuous").count(), 4);
 }
+
+/// Settings that cannot give a print are refused before any work, with what to do instead: an
+/// output "folder" that is a file, a tile too small to print at the dpi, a negative number
+/// written with a space (`--tile-mm -5`, which clap would otherwise call an unknown argument).
+#[test]
+fn run_refuses_an_output_file_a_tiny_tile_and_negative_numbers_clearly() {
+    let tube = crate::util::root().join("examples/tube.unseam.json");
+    let dir = temp_dir("refusals");
+    let file = dir.join("not-a-folder.json");
+    std::fs::write(&file, "{}").unwrap_or_else(|e| panic!("{e}"));
+    let (f, a, b) = (
+        file.to_string_lossy().into_owned(),
+        dir.join("a").to_string_lossy().into_owned(),
+        dir.join("b").to_string_lossy().into_owned(),
+    );
+    let cases: [(Vec<&str>, String); 3] = [
+        (
+            vec!["-o", &f],
+            format!("output folder {} is an existing file, not a folder", file.display()),
+        ),
+        (
+            vec!["--tile-mm", "0.5", "-o", &a],
+            "--tile-mm 0.5 is only 3.0 px at 150 dpi; a printed tile needs at least 8 px".into(),
+        ),
+        (vec!["--tile-mm", "-5", "-o", &b], "--tile-mm must be a positive number, got -5".into()),
+    ];
+    for (extra, message) in cases {
+        let mut args: Vec<std::ffi::OsString> =
+            vec!["run".into(), tube.clone().into(), "--pattern".into(), "builtin:p4".into()];
+        args.extend(extra.iter().map(|s| s.into()));
+        let o = unseam(args);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(&message), "{extra:?}: {}", stderr(&o));
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap_or_default(), "{}", "input untouched");
+}
+
+/// `unseam … | head` closes standard output early: the command stops quietly with exit 0, no
+/// panic message or backtrace.
+#[test]
+fn a_closed_stdout_ends_the_command_quietly() {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_unseam"))
+        .args(["inspect".as_ref(), data("garmentcode/shirt_lapel.json").as_os_str()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot start unseam: {e}"));
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("panicked"), "{}", stderr(&o));
+}

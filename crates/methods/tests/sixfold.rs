@@ -154,7 +154,7 @@ fn groups_without_the_triangle_tile_are_refused_with_alternatives() {
         (GroupName::P3, "naive"),
         (GroupName::P31m, "naive"),
         (GroupName::P3m1, "naive"),
-        (GroupName::P4, "crossfield"),
+        (GroupName::P4, "shape"),
         (GroupName::P4m, "shape"),
         (GroupName::P4g, "shape"),
         (GroupName::Pmm, "naive"),

@@ -253,10 +253,9 @@ pub fn check_group(group: &Group) -> Result<(), SixfoldError> {
              reverse and neighbouring triangles disagree along shared edges",
             "naive",
         ),
-        P4 | P4m | P4g => refuse(
-            "its lattice is square, with no equilateral tile",
-            "shape or crossfield (or naive)",
-        ),
+        P4 | P4m | P4g => {
+            refuse("its lattice is square, with no equilateral tile", "shape (or naive)")
+        }
         _ => refuse("it has no rotations of order 6", "naive"),
     }
 }
