@@ -70,7 +70,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         Ok(ExitCode::SUCCESS)
     } else {
         println!(
-            "FAIL: {} of {} seams exceed {} mm (worst {:.3} mm): {}",
+            "FAIL: {} of {} seams exceed {} mm or fold the print back (worst {:.3} mm): {}",
             over.len(),
             metrics.seams.len(),
             args.max_seam_mm,

@@ -46,11 +46,25 @@ fn check_fails_the_naive_baseline_on_every_garment_and_prints_every_seam() {
         for p in &pieces {
             assert!(text.lines().any(|l| l.starts_with(p.as_str())), "{name}: piece {p}");
         }
-        // A threshold above any naive break (≤ √2/2 tile) passes.
+        // A threshold above any naive break (≤ √2/2 tile) passes every seam but those where the
+        // yardage happens to put a mirror line on the seam (the print folds back: FOLDED).
         let out =
             unseam(["check".as_ref(), dir.as_os_str(), "--max-seam-mm".as_ref(), "100".as_ref()]);
-        assert_eq!(out.status.code(), Some(0), "{name}: {}", stdout(&out));
-        assert!(stdout(&out).contains("ok: every seam within 100 mm"));
+        let text = stdout(&out);
+        assert!(!text.contains("OVER"), "{name}: {text}");
+        let folded: Vec<&str> = text
+            .lines()
+            .filter(|l| l.trim_end().ends_with("FOLDED"))
+            .filter_map(|l| l.split_whitespace().next())
+            .collect();
+        if folded.is_empty() {
+            assert_eq!(out.status.code(), Some(0), "{name}: {text}");
+            assert!(text.contains("ok: every seam within 100 mm"));
+        } else {
+            assert_eq!(out.status.code(), Some(1), "{name}: {text}");
+            let fail = text.lines().find(|l| l.starts_with("FAIL:")).unwrap_or_default();
+            assert_eq!(fail.matches('~').count(), folded.len(), "{name}: {text}");
+        }
     }
 }
 
@@ -126,4 +140,33 @@ fn check_of_a_parameterization_missing_a_piece_lists_the_problem_and_exits_2() {
     assert_eq!(out.status.code(), Some(2), "{}", stdout(&out));
     let piece = removed["name"].as_str().unwrap_or("?");
     assert!(stdout(&out).contains(&format!("piece '{piece}' has no parameterization")));
+}
+
+/// A print reflected back at a seam has C0 = 0 (a mirror line of p6m lies on the seam) but is
+/// not continuous: `check` names the seam FOLDED and fails. The naive tube under p6m with a
+/// 60 mm tile puts the side seam exactly on such a mirror line (x = 8.5 lattice units).
+#[test]
+fn check_fails_a_seam_where_the_print_folds_back() {
+    let dir = crate::util::temp_dir("fold-tube");
+    let o = unseam([
+        "run".as_ref(),
+        crate::util::root().join("examples/tube.unseam.json").as_os_str(),
+        "--pattern".as_ref(),
+        "builtin:p6m".as_ref(),
+        "--method".as_ref(),
+        "naive".as_ref(),
+        "--dpi".as_ref(),
+        "20".as_ref(),
+        "-q".as_ref(),
+        "-o".as_ref(),
+        dir.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("FOLDED: the print is reflected back across 1 seam(s)"));
+    let out = unseam(["check".as_ref(), dir.as_os_str()]);
+    let text = stdout(&out);
+    assert_eq!(out.status.code(), Some(1), "{text}");
+    let row = text.lines().find(|l| l.starts_with("front.side_r~back.side_l")).unwrap_or_default();
+    assert!(row.starts_with("front.side_r~back.side_l") && row.ends_with("FOLDED"), "{text}");
+    assert!(row.contains(" 0.0000 "), "C0 is zero on the folded seam: {row}");
 }

@@ -27,7 +27,8 @@ pub use distortion::{TriangleDistortion, count_flips, triangle_distortion};
 pub use fidelity::boundary_fidelity;
 pub use locate::{Located, TriangleLocator};
 pub use metrics::{
-    Metrics, MetricsError, OverallMetrics, PieceMetrics, SeamMetrics, evaluate, try_evaluate,
+    FOLDED_SEAM_FRACTION, Metrics, MetricsError, OverallMetrics, PieceMetrics, SeamMetrics,
+    evaluate, try_evaluate,
 };
 pub use report::{Report, RunInfo, report_files, report_json};
 pub use seam::{MIN_SEAM_SAMPLES, ON_SEAM_MM, SeamSample, SeamSide, measure_seam};

@@ -36,6 +36,21 @@ pub struct SeamMetrics {
     pub samples: usize,
     /// Largest distance from the seam's exact curves to the mesh boundaries, mm.
     pub boundary_max_mm: f64,
+    /// Fraction of the samples at which the print folds back across the seam (reflected, though
+    /// C0 may be 0: see `seam.rs`). A seam with more than [`FOLDED_SEAM_FRACTION`] is folded.
+    #[serde(default)]
+    pub folded_fraction: f64,
+}
+
+/// A seam whose print folds back at more than this fraction of its samples counts as folded
+/// (isolated samples on a rotation centre or a mirror may be ambiguous).
+pub const FOLDED_SEAM_FRACTION: f64 = 0.25;
+
+impl SeamMetrics {
+    /// True when the print folds back across this seam (reflected at the seam line).
+    pub fn folded(&self) -> bool {
+        self.folded_fraction > FOLDED_SEAM_FRACTION
+    }
 }
 
 /// Distortion, flips, coverage and fidelity of one piece.
@@ -123,7 +138,9 @@ pub struct MetricsError {
 impl Metrics {
     /// The seams whose C0 max exceeds `max_seam_mm` (a NaN C0 counts as exceeding).
     pub fn seams_over(&self, max_seam_mm: f64) -> impl Iterator<Item = &SeamMetrics> {
-        self.seams.iter().filter(move |s| s.c0_max_mm.is_nan() || s.c0_max_mm > max_seam_mm)
+        self.seams
+            .iter()
+            .filter(move |s| s.c0_max_mm.is_nan() || s.c0_max_mm > max_seam_mm || s.folded())
     }
 }
 
@@ -219,6 +236,7 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
             c1_max: samples.iter().map(|x| x.c1).fold(0.0, f64::max),
             samples: samples.len(),
             boundary_max_mm: samples.iter().map(|x| x.fidelity_mm).fold(0.0, f64::max),
+            folded_fraction: samples.iter().filter(|x| x.folded).count() as f64 / n,
         });
         all_samples.extend(samples);
     }

@@ -27,6 +27,13 @@
 //! candidates are g from the seam point itself and from two probe points extrapolated a small
 //! step (1/20 tile) inside a along each side's affine map; among the candidates that align the
 //! positions within 1% of a tile of the best, the one with the smallest c1 is used.
+//!
+//! **Fold**: C0 cannot see a print *reflected* at the seam (a mirror line of the group lying on
+//! the seam gives c0 = 0 although the motif folds back). With the chosen element g, sewing
+//! continues b's print onto a's side along B's normal column −G J_b n_b; the print folds when that
+//! column lies on the other side of the seam tangent J_a t_a than a's own inward column J_a n_a,
+//! i.e. when cross(J_a t_a, J_a n_a) and cross(J_a t_a, −G J_b n_b) have opposite signs — for
+//! every candidate element that aligns the positions (one non-folding candidate clears it).
 
 use crate::arclen::ArcCurve;
 use crate::boundary::MeshBoundary;
@@ -62,6 +69,8 @@ pub struct SeamSample {
     pub c1: f64,
     /// Distance from the exact curve point to the mesh boundary, mm (the larger of both sides).
     pub fidelity_mm: f64,
+    /// The print folds back across the seam here (see the module doc).
+    pub folded: bool,
 }
 
 /// Linear part of an isometry.
@@ -127,7 +136,13 @@ pub fn measure_seam(
             let scale = 0.5 * (frobenius(a_t, a_n) + frobenius(bt, bn));
             if scale > 0.0 { frobenius(a_t - bt, a_n - bn) / scale } else { 0.0 }
         };
+        let folds = |g: &unseam_wallpaper::Isometry| {
+            let bn = linear(g).apply(b_n);
+            a_t.cross(a_n) * a_t.cross(bn) < 0.0
+        };
         let mut c1 = jump(&g0);
+        // Folded only when every element that aligns the positions folds.
+        let mut folded = folds(&g0);
         for (alpha, beta) in [(0.0, 1.0), (0.6, 0.8)] {
             // The same small step in a's seam frame, taken on each side's affine map.
             let pa: Point = ha.uv + (a_t * alpha + a_n * beta) * probe_mm;
@@ -135,6 +150,7 @@ pub fn measure_seam(
             let (g, _) = group.nearest_element(pa, pb);
             if (ha.uv - g.apply(hb.uv)).hypot() <= d0 + 0.01 {
                 c1 = c1.min(jump(&g));
+                folded &= folds(&g);
             }
         }
         out.push(SeamSample {
@@ -142,6 +158,7 @@ pub fn measure_seam(
             c0_mm: d0 * tile_mm,
             c1,
             fidelity_mm: ha.distance_mm.max(hb.distance_mm),
+            folded,
         });
     }
     Some(out)

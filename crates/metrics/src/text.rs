@@ -56,7 +56,13 @@ pub fn metrics_table(m: &Metrics, max_seam_mm: f64) -> String {
             format!("{:.4}", s.c1_mean),
             format!("{:.4}", s.c1_max),
             s.samples.to_string(),
-            if s.c0_max_mm <= max_seam_mm { "ok".into() } else { "OVER".into() },
+            if s.folded() {
+                "FOLDED".into()
+            } else if s.c0_max_mm <= max_seam_mm {
+                "ok".into()
+            } else {
+                "OVER".into()
+            },
         ]);
     }
     out.push('\n');
@@ -129,6 +135,16 @@ pub fn metrics_summary(m: &Metrics) -> String {
          print: scale median {scale}, conformal p95 {conf}; {} flipped triangles; coverage {:.4}\n",
         o.c0_max_mm, o.c0_mean_mm, o.c1_mean, o.flipped, o.coverage
     );
+    let folded: Vec<&str> =
+        m.seams.iter().filter(|x| x.folded()).map(|x| x.name.as_str()).collect();
+    if !folded.is_empty() {
+        let _ = writeln!(
+            s,
+            "FOLDED: the print is reflected back across {} seam(s), although C0 is small: {}",
+            folded.len(),
+            folded.join(", ")
+        );
+    }
     if let Some(w) = m.seams.iter().max_by(|a, b| a.c0_max_mm.total_cmp(&b.c0_max_mm)) {
         let _ = writeln!(
             s,
