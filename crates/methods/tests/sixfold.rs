@@ -262,3 +262,29 @@ fn seam_grading_figures() {
         std::fs::write(dir.join(format!("sixfold-seam-{label}.svg")), svg).expect("write svg");
     }
 }
+
+/// No seam folds the print back (the metrics crate's fold test, which C0 cannot see: a mirror of
+/// p6m lying on the seam gives C0 = 0 even when the print is reflected there). The tshirt's
+/// 5.6 mm armpit segments folded before short boundary edges got their equilateral apex.
+#[test]
+fn no_seam_folds_the_print_back_p6m_at_60_mm() {
+    let group = Group::new(GroupName::P6m);
+    let folded: Vec<String> = GARMENTS
+        .iter()
+        .flat_map(|&name| {
+            let g = garment(name);
+            let r = match sixfold(&g, &group, 60.0, &SixfoldOptions::default()) {
+                Ok(r) => r,
+                Err(e) => panic!("{name}: {e}"),
+            };
+            let m = evaluate(&g, &r.parameterization, &group);
+            assert!(!m.seams.is_empty(), "{name}: no seams measured");
+            m.seams
+                .iter()
+                .filter(|s| s.folded())
+                .map(|s| format!("{name} {}: folded fraction {:.3}", s.name, s.folded_fraction))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    assert!(folded.is_empty(), "{}", folded.join("\n"));
+}

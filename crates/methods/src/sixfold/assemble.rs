@@ -9,6 +9,7 @@
 use super::boundary_edges::{BoundaryEdge, curve_samples, tangent_at};
 use super::curved_boundary::{PatchError, SideSamples, harmonic_patch};
 use super::seam_grading::{Alignment, seam_alignment, stagger_second_row};
+use super::short_edges::split_short_boundary_edges;
 use super::smoothing::smooth;
 use super::triangle_tiles::{
     LATTICE_TRIANGLE, barycentric, interpolate, lattice_corners, triangle_jacobian,
@@ -95,12 +96,13 @@ pub fn piece(
     let piece = &garment.pieces[pi];
     let mut vertices = pm.vertices.clone();
     let mut triangles = pm.triangles.clone();
-    let n = vertices.len();
-    let mut fixed = vec![false; n];
+    let mut fixed = vec![false; vertices.len()];
     for bv in &pm.boundary {
         fixed[bv.vertex as usize] = true;
     }
     let distortion_meshed = distortions(&vertices, &triangles);
+    split_short_boundary_edges(&mut vertices, &mut triangles, &mut fixed);
+    let n = vertices.len();
     smooth(&mut vertices, &mut triangles, &fixed, opts.smoothing_iterations, opts.shape_iterations);
     let distortion_smoothed = distortions(&vertices, &triangles);
 

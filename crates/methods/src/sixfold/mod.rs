@@ -10,15 +10,18 @@
 //!    the spacing is calibrated on the output's median scale, then each piece still off by more
 //!    than [`PIECE_SCALE_TOLERANCE`] gets its own interior spacing inside its unchanged,
 //!    seam-matched boundary samples (a 1-D search, `fit_pieces`);
-//! 2. pull the interior towards equilateral ([`smoothing`]: Delaunay flips and Laplacian
+//! 2. split the needle triangle on every boundary edge much shorter than a tile at the edge's
+//!    inward equilateral apex (module `short_edges`), so that short seam segments
+//!    do not fold the print back;
+//! 3. pull the interior towards equilateral ([`smoothing`]: Delaunay flips and Laplacian
 //!    smoothing, boundary fixed, never inverting) — a triangle's conformal distortion is exactly
 //!    its deviation from equilateral;
-//! 3. stagger the row of vertices next to each seam ([`seam_grading`]) so that seams do not show
+//! 4. stagger the row of vertices next to each seam ([`seam_grading`]) so that seams do not show
 //!    as long runs of aligned triangle edges (the thesis's ch. 7 limitation), measured before and
 //!    after;
-//! 4. map each triangle onto the lattice triangle (0,0), (1,0), (½,√3/2), counter-clockwise to
+//! 5. map each triangle onto the lattice triangle (0,0), (1,0), (½,√3/2), counter-clockwise to
 //!    counter-clockwise ([`triangle_tiles`]);
-//! 5. replace every triangle with a side on a curved boundary by a fine harmonic patch that
+//! 6. replace every triangle with a side on a curved boundary by a fine harmonic patch that
 //!    reaches the true curve ([`curved_boundary`], 4.2.2). Both sides of a seam get the same number
 //!    of fine samples at equal normalised arclength and the same (arclength-linear) pattern
 //!    values, so continuity holds on curved seams too.
@@ -34,6 +37,7 @@ pub mod triangle_tiles;
 
 mod assemble;
 mod boundary_edges;
+mod short_edges;
 
 use rayon::prelude::*;
 use serde::Serialize;
