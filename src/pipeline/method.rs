@@ -36,7 +36,27 @@ pub fn parameterize(
         "sixfold" => {
             let opts = unseam_methods::sixfold::SixfoldOptions::default();
             let r = unseam_methods::sixfold::sixfold(garment, group, tile_mm, &opts)?;
-            Ok((r.parameterization, Vec::new()))
+            // A right-to-wrong seam joins the two sides with the same orientation; only a
+            // reflection can carry the print across it, and p6 has none (p6m does).
+            let warnings = if group.name == GroupName::P6 {
+                garment
+                    .seams
+                    .iter()
+                    .filter(|s| s.same_direction)
+                    .map(|s| {
+                        format!(
+                            "seam {} ~ {} is not continuous: it sews the right side to the wrong \
+                             side, and p6 has no reflections, so the print folds back there \
+                             (use a p6m print)",
+                            garment.segment_name(s.a),
+                            garment.segment_name(s.b)
+                        )
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            Ok((r.parameterization, warnings))
         }
         "shape" => {
             use unseam_methods::shape::{SeamMode, ShapeOptions};

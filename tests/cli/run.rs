@@ -595,3 +595,44 @@ fn a_closed_stdout_ends_the_command_quietly() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(!stderr(&o).contains("panicked"), "{}", stderr(&o));
 }
+
+/// Right-to-wrong seams cannot carry a p6 print (no reflections): sixfold names them as run
+/// warnings, and the independent `check` finds exactly those seams folded.
+#[test]
+fn sixfold_names_right_to_wrong_seams_under_p6_and_check_agrees() {
+    let out = temp_dir("lapel-p6");
+    let o = unseam([
+        "run".as_ref(),
+        data("garmentcode/shirt_lapel.json").as_os_str(),
+        "--pattern".as_ref(),
+        "builtin:p6".as_ref(),
+        "--dpi".as_ref(),
+        "20".as_ref(),
+        "-q".as_ref(),
+        "-o".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let said = format!("{}{}", stdout(&o), stderr(&o));
+    let warned: Vec<String> = said
+        .lines()
+        .filter(|l| l.contains("is not continuous: it sews the right side to the wrong side"))
+        .filter_map(|l| l.split("seam ").nth(1))
+        .filter_map(|l| l.split(" is not").next())
+        .map(|l| l.replace(" ~ ", "~"))
+        .collect();
+    assert_eq!(warned.len(), 4, "{said}");
+    let check = unseam(["check".as_ref(), out.as_os_str()]);
+    let text = stdout(&check);
+    assert_eq!(check.status.code(), Some(1), "{text}");
+    let folded: Vec<&str> = text
+        .lines()
+        .filter(|l| l.trim_end().ends_with("FOLDED"))
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    let mut w: Vec<&str> = warned.iter().map(String::as_str).collect();
+    w.sort();
+    let mut f = folded.clone();
+    f.sort();
+    assert_eq!(w, f, "warned seams and folded seams differ:\n{said}\n{text}");
+}
