@@ -71,19 +71,7 @@ fn job_from(a: &Args) -> Result<Job> {
             let (Some(garment), Some(pattern)) = (&a.garment, &a.pattern) else {
                 bail!("give a GARMENT and --pattern TILE|builtin:NAME, or --job job.toml");
             };
-            Job {
-                garment: garment.clone(),
-                pattern: pattern.clone(),
-                group: String::new(),
-                tile_mm: pipeline::job::DEFAULT_TILE_MM,
-                method: "auto".into(),
-                dpi: pipeline::job::DEFAULT_DPI,
-                allowance_mm: pipeline::job::DEFAULT_ALLOWANCE_MM,
-                fabric_width_mm: pipeline::job::DEFAULT_FABRIC_WIDTH_MM,
-                marks: "full".into(),
-                force_symmetry: false,
-                seams: "transfer".into(),
-            }
+            Job::with_defaults(garment, pattern)
         }
     };
     if let Some(g) = &a.garment {
@@ -142,19 +130,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
 
 /// Run `unseam demo`: the embedded tshirt, the p6m motif, the best method for it.
 pub fn demo(args: DemoArgs) -> Result<ExitCode> {
-    let job = Job {
-        garment: pipeline::job::BUILTIN_TSHIRT.into(),
-        pattern: "builtin:p6m".into(),
-        group: String::new(),
-        tile_mm: pipeline::job::DEFAULT_TILE_MM,
-        method: "auto".into(),
-        dpi: pipeline::job::DEFAULT_DPI,
-        allowance_mm: pipeline::job::DEFAULT_ALLOWANCE_MM,
-        fabric_width_mm: pipeline::job::DEFAULT_FABRIC_WIDTH_MM,
-        marks: "full".into(),
-        force_symmetry: false,
-        seams: "transfer".into(),
-    };
+    let job = Job::with_defaults(pipeline::job::BUILTIN_TSHIRT, "builtin:p6m");
     let summary = pipeline::run(&job, None, &args.out, args.quiet)?;
     print_summary(&summary);
     let d = summary.out_dir.display();

@@ -82,6 +82,24 @@ fn default_seams() -> String {
 }
 
 impl Job {
+    /// A job with every setting at its default: the one place the defaults are assembled (the
+    /// same values serde fills in for a job file that leaves them out).
+    pub fn with_defaults(garment: &str, pattern: &str) -> Job {
+        Job {
+            garment: garment.to_string(),
+            pattern: pattern.to_string(),
+            group: String::new(),
+            tile_mm: default_tile_mm(),
+            method: default_method(),
+            dpi: default_dpi(),
+            allowance_mm: default_allowance(),
+            fabric_width_mm: default_fabric(),
+            marks: default_marks(),
+            force_symmetry: false,
+            seams: default_seams(),
+        }
+    }
+
     /// Read a job file; relative paths become relative to its folder.
     pub fn read(path: &Path) -> Result<Job> {
         let text = std::fs::read_to_string(path)

@@ -493,22 +493,7 @@ fn outputs_do_not_depend_on_the_thread_count() {
 #[test]
 fn shape_seam_mode_flag_and_unmatched_seams_are_reported() {
     let tube = crate::util::root().join("examples/tube.unseam.json");
-    let run = |name: &str, extra: &[&str]| {
-        let out = temp_dir(name);
-        let mut args: Vec<std::ffi::OsString> = vec![
-            "run".into(),
-            tube.clone().into(),
-            "--pattern".into(),
-            "builtin:p4".into(),
-            "--dpi".into(),
-            "20".into(),
-            "-q".into(),
-            "-o".into(),
-            out.clone().into(),
-        ];
-        args.extend(extra.iter().map(|s| s.into()));
-        (unseam(args), out)
-    };
+    let run = |name: &str, extra: &[&str]| quick_run(&tube, "builtin:p4", name, extra);
     let (o, transfer) = run("seams-transfer", &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let (o, fixed) = run("seams-fixed", &["--seams", "fixed"]);
@@ -525,18 +510,7 @@ fn shape_seam_mode_flag_and_unmatched_seams_are_reported() {
         stderr(&o)
     );
 
-    let out = temp_dir("lapel-p4");
-    let o = unseam([
-        "run".as_ref(),
-        data("garmentcode/shirt_lapel.json").as_os_str(),
-        "--pattern".as_ref(),
-        "builtin:p4".as_ref(),
-        "--dpi".as_ref(),
-        "20".as_ref(),
-        "-q".as_ref(),
-        "-o".as_ref(),
-        out.as_os_str(),
-    ]);
+    let (o, out) = quick_run(&data("garmentcode/shirt_lapel.json"), "builtin:p4", "lapel-p4", &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let said = format!("{}{}", stdout(&o), stderr(&o));
     assert_eq!(said.matches("is not continuous").count(), 4, "{said}");
@@ -600,18 +574,7 @@ fn a_closed_stdout_ends_the_command_quietly() {
 /// warnings, and the independent `check` finds exactly those seams folded.
 #[test]
 fn sixfold_names_right_to_wrong_seams_under_p6_and_check_agrees() {
-    let out = temp_dir("lapel-p6");
-    let o = unseam([
-        "run".as_ref(),
-        data("garmentcode/shirt_lapel.json").as_os_str(),
-        "--pattern".as_ref(),
-        "builtin:p6".as_ref(),
-        "--dpi".as_ref(),
-        "20".as_ref(),
-        "-q".as_ref(),
-        "-o".as_ref(),
-        out.as_os_str(),
-    ]);
+    let (o, out) = quick_run(&data("garmentcode/shirt_lapel.json"), "builtin:p6", "lapel-p6", &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let said = format!("{}{}", stdout(&o), stderr(&o));
     let warned: Vec<String> = said
@@ -635,4 +598,28 @@ fn sixfold_names_right_to_wrong_seams_under_p6_and_check_agrees() {
     let mut f = folded.clone();
     f.sort();
     assert_eq!(w, f, "warned seams and folded seams differ:\n{said}\n{text}");
+}
+
+/// `unseam run GARMENT --pattern PATTERN --dpi 20 -q -o <fresh folder> EXTRA…`: a fast run for
+/// the tests that look at the method and the report, not the print.
+fn quick_run(
+    garment: &Path,
+    pattern: &str,
+    name: &str,
+    extra: &[&str],
+) -> (std::process::Output, PathBuf) {
+    let out = temp_dir(name);
+    let mut args: Vec<std::ffi::OsString> = vec![
+        "run".into(),
+        garment.into(),
+        "--pattern".into(),
+        pattern.into(),
+        "--dpi".into(),
+        "20".into(),
+        "-q".into(),
+        "-o".into(),
+        out.clone().into(),
+    ];
+    args.extend(extra.iter().map(|s| s.into()));
+    (unseam(args), out)
 }
