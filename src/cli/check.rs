@@ -45,6 +45,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
     if args.write_report {
         let spec = args.tile.clone().unwrap_or_else(|| format!("builtin:{}", group.name));
         let tile = Tile::from_spec(&spec, &group).with_context(|| format!("tile '{spec}'"))?;
+        // The strips show the print as sewn only if the tile has the run's symmetry; refuse one
+        // that does not, as `unseam run` does.
+        unseam_wallpaper::verify_tile(&tile, &group).map_err(|e| anyhow::anyhow!("{e}"))?;
         // Keep what only the run knew (timings, warnings, settings).
         let run = std::fs::read_to_string(args.outdir.join("report.json"))
             .ok()

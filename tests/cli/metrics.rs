@@ -170,3 +170,31 @@ fn check_fails_a_seam_where_the_print_folds_back() {
     assert!(row.starts_with("front.side_r~back.side_l") && row.ends_with("FOLDED"), "{text}");
     assert!(row.contains(" 0.0000 "), "C0 is zero on the folded seam: {row}");
 }
+
+/// `check --write-report --tile X` draws the seam strips with X: a tile without the run's
+/// symmetry would draw breaks that the printed garment does not have, so it is refused (exit 2).
+#[test]
+fn check_refuses_a_report_tile_without_the_runs_symmetry() {
+    let (dir, _, _) = naive_run_folder("tshirt", "check-tile");
+    // Noise in the run's (p6m, hexagonal) repeat rectangle 1 × √3: it loads, and is symmetric
+    // under nothing but translations.
+    let mut img = image::RgbaImage::new(64, 111);
+    let mut state = 12345u32;
+    for p in img.pixels_mut() {
+        state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        let [r, g, b, _] = state.to_le_bytes();
+        *p = image::Rgba([r, g, b, 255]);
+    }
+    let noise = dir.join("noise.png");
+    img.save(&noise).unwrap_or_else(|e| panic!("{e}"));
+    let out = unseam([
+        "check".as_ref(),
+        dir.as_os_str(),
+        "--write-report".as_ref(),
+        "--tile".as_ref(),
+        noise.as_os_str(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("noise.png is not"), "{}", stderr(&out));
+    assert!(stderr(&out).contains("-symmetric"), "{}", stderr(&out));
+}
