@@ -7,7 +7,7 @@ use unseam_param::Parameterization;
 use unseam_wallpaper::{Group, GroupName};
 
 /// Methods `--method` accepts.
-pub const METHODS: [&str; 3] = ["naive", "sixfold", "shape"];
+pub const METHODS: [&str; 4] = ["naive", "sixfold", "shape", "crossfield"];
 
 /// The best available method for a group: `sixfold` for p6/p6m (exact continuity by
 /// construction), `shape` for groups with 4-fold rotations, else `naive`.
@@ -69,6 +69,24 @@ pub fn parameterize(
                 .iter()
                 .map(|u| format!("seam {} ~ {} is not continuous: {}", u.a, u.b, u.reason))
                 .collect();
+            Ok((r.parameterization, warnings))
+        }
+        "crossfield" => {
+            let opts = unseam_methods::crossfield::CrossfieldOptions::default();
+            let r = unseam_methods::crossfield::crossfield(garment, group, tile_mm, &opts)?;
+            let mut warnings = Vec::new();
+            for p in &r.report.pieces {
+                for n in &p.not_quads {
+                    warnings.push(format!(
+                        "piece '{}': a patch near ({:.1}, {:.1}) mm has {} corners, not 4; it is \
+                         left unprinted",
+                        p.name, n.at.x, n.at.y, n.corners
+                    ));
+                }
+            }
+            for s in &r.report.alignment.unmatched {
+                warnings.push(format!("seam {s}: its streamline ends could not be paired"));
+            }
             Ok((r.parameterization, warnings))
         }
         other => bail!("unknown method '{other}'; expected one of: auto, {}", METHODS.join(", ")),

@@ -1,0 +1,170 @@
+//! Line groups and integer sizes (thesis 6.5): opposite sides of every patch must hold the same
+//! number of tiles, and so must the two sides of every seam piece. Union–find over the
+//! subdivision's edges joins them; each group gets one integer ≥ 1 from its edges' lengths divided
+//! by `tile_mm` (the mean or the maximum: [`SizeRule`]).
+//!
+//! Invariant of the result: `tiles[piece][edge]` is equal on both edges of every patch's opposite
+//! sides and on the two sides of every seam edge pair.
+
+use super::arrangement::{Arrangement, EdgeKind};
+use super::patches::Patch;
+use unseam_garment::{Garment, SegmentRef};
+
+/// How a line group's integer length is chosen from its edges' lengths.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SizeRule {
+    /// round(mean length / tile_mm), at least 1 (the thesis's "average").
+    #[default]
+    Mean,
+    /// round(max length / tile_mm), at least 1.
+    Max,
+}
+
+/// One piece's subdivision and its four-sided patches.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PieceLayout {
+    /// The subdivision.
+    pub arrangement: Arrangement,
+    /// Its four-sided patches.
+    pub patches: Vec<Patch>,
+}
+
+/// Integer lengths of every edge, and the groups.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sizes {
+    /// Tiles along each edge: `tiles[piece][edge]`.
+    pub tiles: Vec<Vec<u32>>,
+    /// Line group of each edge: `group[piece][edge]`.
+    pub group: Vec<Vec<usize>>,
+    /// Number of line groups.
+    pub groups: usize,
+}
+
+struct UnionFind(Vec<usize>);
+
+impl UnionFind {
+    fn find(&mut self, mut x: usize) -> usize {
+        while self.0[x] != x {
+            self.0[x] = self.0[self.0[x]];
+            x = self.0[x];
+        }
+        x
+    }
+    fn union(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            let (lo, hi) = (ra.min(rb), ra.max(rb));
+            self.0[hi] = lo;
+        }
+    }
+}
+
+/// Length of an edge's polyline, mm.
+pub fn edge_length(arr: &Arrangement, e: usize) -> f64 {
+    arr.edges[e].points.windows(2).map(|w| (w[1] - w[0]).hypot()).sum()
+}
+
+/// The boundary edge of `layout` on segment `r.segment` spanning normalised arclengths
+/// (s0, s1) (in either order), if there is one.
+fn boundary_edge(arr: &Arrangement, segment: usize, s0: f64, s1: f64) -> Option<usize> {
+    let (lo, hi) = (s0.min(s1), s0.max(s1));
+    arr.edges.iter().position(|e| {
+        e.kind == EdgeKind::Boundary { segment }
+            && (e.boundary_s.0 - lo).abs() < 1e-9
+            && (e.boundary_s.1 - hi).abs() < 1e-9
+    })
+}
+
+/// Join opposite patch sides and seam edge pairs, and size every group. Errors name the patch
+/// side or seam that cannot be joined.
+pub fn line_groups(
+    g: &Garment,
+    layouts: &[PieceLayout],
+    tile_mm: f64,
+    rule: SizeRule,
+) -> Result<Sizes, String> {
+    let offset: Vec<usize> = layouts
+        .iter()
+        .scan(0, |acc, l| {
+            let o = *acc;
+            *acc += l.arrangement.edges.len();
+            Some(o)
+        })
+        .collect();
+    let total: usize = layouts.iter().map(|l| l.arrangement.edges.len()).sum();
+    let mut uf = UnionFind((0..total).collect());
+    for (pi, l) in layouts.iter().enumerate() {
+        for p in &l.patches {
+            for (a, b) in [(0, 2), (1, 3)] {
+                let (sa, sb) = (&p.sides[a], &p.sides[b]);
+                if sa.len() != 1 || sb.len() != 1 {
+                    return Err(format!(
+                        "piece '{}': patch {} has a side made of several edges (a T-junction)",
+                        g.pieces[pi].name, p.face
+                    ));
+                }
+                uf.union(offset[pi] + sa[0] / 2, offset[pi] + sb[0] / 2);
+            }
+        }
+    }
+    for seam in &g.seams {
+        let (a, b) = (seam.a, seam.b);
+        let arr_a = &layouts[a.piece].arrangement;
+        for (e, edge) in arr_a.edges.iter().enumerate() {
+            if edge.kind != (EdgeKind::Boundary { segment: a.segment }) {
+                continue;
+            }
+            let (s0, s1) = edge.boundary_s;
+            if s1.is_nan() {
+                return Err(format!(
+                    "seam {} runs into the next segment without a vertex",
+                    seam_name(g, a, b)
+                ));
+            }
+            let arr_b = &layouts[b.piece].arrangement;
+            match boundary_edge(arr_b, b.segment, seam.partner_param(s0), seam.partner_param(s1)) {
+                Some(f) => uf.union(offset[a.piece] + e, offset[b.piece] + f),
+                None => {
+                    return Err(format!(
+                        "seam {}: side a's patch edge at s = {s0:.4}..{s1:.4} has no partner on side b",
+                        seam_name(g, a, b)
+                    ));
+                }
+            }
+        }
+    }
+    // Group ids in first-seen order, lengths, then integer sizes.
+    let mut root_group = std::collections::BTreeMap::new();
+    let mut group = Vec::with_capacity(layouts.len());
+    let mut lengths: Vec<Vec<f64>> = Vec::new();
+    for (pi, l) in layouts.iter().enumerate() {
+        let mut gs = Vec::with_capacity(l.arrangement.edges.len());
+        for e in 0..l.arrangement.edges.len() {
+            let r = uf.find(offset[pi] + e);
+            let next = root_group.len();
+            let id = *root_group.entry(r).or_insert(next);
+            if id == lengths.len() {
+                lengths.push(Vec::new());
+            }
+            lengths[id].push(edge_length(&l.arrangement, e));
+            gs.push(id);
+        }
+        group.push(gs);
+    }
+    let size: Vec<u32> = lengths
+        .iter()
+        .map(|ls| {
+            let agg = match rule {
+                SizeRule::Mean => ls.iter().sum::<f64>() / ls.len() as f64,
+                SizeRule::Max => ls.iter().copied().fold(0.0, f64::max),
+            };
+            ((agg / tile_mm).round() as u32).max(1)
+        })
+        .collect();
+    let tiles = group.iter().map(|gs| gs.iter().map(|&id| size[id]).collect()).collect();
+    Ok(Sizes { tiles, group, groups: lengths.len() })
+}
+
+fn seam_name(g: &Garment, a: SegmentRef, b: SegmentRef) -> String {
+    format!("{}~{}", g.segment_name(a), g.segment_name(b))
+}
