@@ -67,7 +67,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
             metrics.problems.len()
         );
     }
-    let over: Vec<&str> = metrics.seams_over(args.max_seam_mm).map(|s| s.name.as_str()).collect();
+    let mut over: Vec<&str> =
+        metrics.seams_over(args.max_seam_mm).map(|s| s.name.as_str()).collect();
+    // A cut inside a piece (a patch or tile boundary) is held to the same limit as a seam.
+    over.extend(
+        metrics
+            .pieces
+            .iter()
+            .filter(|p| p.cut_c0_max_mm.is_nan() || p.cut_c0_max_mm > args.max_seam_mm)
+            .map(|p| p.name.as_str()),
+    );
     if over.is_empty() {
         println!("ok: every seam within {} mm", args.max_seam_mm);
         Ok(ExitCode::SUCCESS)

@@ -78,11 +78,22 @@ pub fn parameterize(
             for p in &r.report.pieces {
                 for n in &p.not_quads {
                     warnings.push(format!(
-                        "piece '{}': a patch near ({:.1}, {:.1}) mm has {} corners, not 4; it is \
-                         left unprinted",
+                        "piece '{}': a patch near ({:.1}, {:.1}) mm is not four-sided (its corners \
+                         add up to {}); it is left unprinted",
                         p.name, n.at.x, n.at.y, n.corners
                     ));
                 }
+            }
+            for s in &r.report.folded_seams {
+                warnings.push(format!(
+                    "seam {s} is not continuous: it sews the right side to the wrong side, and \
+                     the print cannot be mirrored there ({})",
+                    if group.name == GroupName::P4 {
+                        "p4 has no reflections; use p4m or p4g"
+                    } else {
+                        "the mirrorings conflict"
+                    }
+                ));
             }
             for s in &r.report.alignment.unmatched {
                 warnings.push(format!("seam {s}: its streamline ends could not be paired"));

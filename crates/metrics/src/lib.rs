@@ -11,6 +11,7 @@
 
 mod arclen;
 mod boundary;
+mod cuts;
 mod distortion;
 mod fidelity;
 mod grid;

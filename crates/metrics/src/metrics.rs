@@ -80,6 +80,13 @@ pub struct PieceMetrics {
     pub curve_to_mesh_mm: f64,
     /// Largest distance from the mesh boundary (vertices, edge midpoints) to the curves, mm.
     pub mesh_to_curve_mm: f64,
+    /// Interior edges where the two triangles carry different pattern points (patch or tile
+    /// boundaries inside the piece).
+    #[serde(default)]
+    pub cut_edges: usize,
+    /// Largest mismatch of the print across those edges, modulo the group, mm (`cuts.rs`).
+    #[serde(default)]
+    pub cut_c0_max_mm: f64,
 }
 
 /// The pooled figures.
@@ -105,6 +112,9 @@ pub struct OverallMetrics {
     pub coverage: f64,
     /// Largest boundary fidelity distance (either direction), mm.
     pub boundary_max_mm: f64,
+    /// Largest mismatch across cuts inside pieces, mm.
+    #[serde(default)]
+    pub cut_c0_max_mm: f64,
 }
 
 /// Every metric of a parameterization.
@@ -184,6 +194,7 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
                 degenerate: 0,
                 coverage: 0.0,
                 boundary_max_mm: 0.0,
+                cut_c0_max_mm: 0.0,
             },
             problems,
         };
@@ -252,6 +263,7 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
         let mesh_area_mm2 = pp.mesh_area();
         let piece_area_mm2 = piece.area();
         let (curve_to_mesh_mm, mesh_to_curve_mm) = boundary_fidelity(piece, pp, boundary);
+        let cuts = crate::cuts::cut_continuity(pp, group, tile_mm);
         pieces.push(PieceMetrics {
             name: piece.name.clone(),
             triangles: tris.len(),
@@ -265,6 +277,8 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
             coverage: if piece_area_mm2 > 0.0 { mesh_area_mm2 / piece_area_mm2 } else { 0.0 },
             curve_to_mesh_mm,
             mesh_to_curve_mm,
+            cut_edges: cuts.cut_edges,
+            cut_c0_max_mm: cuts.c0_max_mm,
         });
         scale_all.extend(scale);
         conf_all.extend(conf);
@@ -291,6 +305,7 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
             .map(|p| p.curve_to_mesh_mm.max(p.mesh_to_curve_mm))
             .chain(seams.iter().map(|s| s.boundary_max_mm))
             .fold(0.0, f64::max),
+        cut_c0_max_mm: pieces.iter().map(|p| p.cut_c0_max_mm).fold(0.0, f64::max),
     };
     Metrics {
         method: param.method.clone(),

@@ -136,9 +136,14 @@ pub fn measure_seam(
             let scale = 0.5 * (frobenius(a_t, a_n) + frobenius(bt, bn));
             if scale > 0.0 { frobenius(a_t - bt, a_n - bn) / scale } else { 0.0 }
         };
+        // A side whose map is degenerate here (a collapsed patch: its print is a smear with no
+        // orientation) cannot show a fold.
+        let flat =
+            |t: kurbo::Vec2, n: kurbo::Vec2| t.cross(n).abs() <= 1e-9 * t.hypot() * n.hypot();
+        let judged = !flat(a_t, a_n) && !flat(b_t, b_n);
         let folds = |g: &unseam_wallpaper::Isometry| {
             let bn = linear(g).apply(b_n);
-            a_t.cross(a_n) * a_t.cross(bn) < 0.0
+            judged && a_t.cross(a_n) * a_t.cross(bn) < 0.0
         };
         let mut c1 = jump(&g0);
         // Folded only when every element that aligns the positions folds.

@@ -135,6 +135,14 @@ pub fn metrics_summary(m: &Metrics) -> String {
          print: scale median {scale}, conformal p95 {conf}; {} flipped triangles; coverage {:.4}\n",
         o.c0_max_mm, o.c0_mean_mm, o.c1_mean, o.flipped, o.coverage
     );
+    let cuts: usize = m.pieces.iter().map(|p| p.cut_edges).sum();
+    if cuts > 0 {
+        let _ = writeln!(
+            s,
+            "inside pieces: {cuts} cut edges (patch or tile boundaries), C0 max {:.3} mm",
+            o.cut_c0_max_mm
+        );
+    }
     let folded: Vec<&str> =
         m.seams.iter().filter(|x| x.folded()).map(|x| x.name.as_str()).collect();
     if !folded.is_empty() {

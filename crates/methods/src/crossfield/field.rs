@@ -22,9 +22,28 @@
 //!   With a non-zero winding it falls back to `Harmonic` (diagnostics say which kind was used).
 //! - `Auto` (default): `AngleBased` when the winding is 0, else `Harmonic`.
 //!
-//! Measured (5 mm spacing, `tests/crossfield_field.rs`, table in the crate's report):
-//! harmonic places fewer singularities further from the boundary than MBO/Ginzburg–Landau, which
-//! is why `Auto` uses it when singularities are needed.
+//! Measured on the GarmentCode garments at 5 mm (`measure_table` in tests/crossfield_field.rs;
+//! mirrored pieces alike; "−1@28" = a −1/4 singularity 28 mm from the boundary; separatrices all
+//! end on the boundary unless noted):
+//!
+//! | piece | corners (valence) | harmonic | Ginzburg–Landau (MBO) | Auto |
+//! |---|---|---|---|---|
+//! | tshirt btorso | 6 × 1 | −1@25, −1@35; 10 sep. | −1@12, −1@23..26 | = harmonic |
+//! | tshirt ftorso | 6 × 1 (neck 132°, tie) | −1@31, −1@36; 10 sep. | −1@13, −1@20..21 | = harmonic |
+//! | tshirt sleeves | 4 × 1 | none | none | angle-based, none |
+//! | pants pant_b | 9 × 1, 2 × −2 (dart tips) | −1@28; 5 + 2 × 3 sep. | −1@13..15 | = harmonic |
+//! | pants pant_f | 5 × 1 | −1@18; 5 sep. | −1@9..10 | = harmonic |
+//! | circle_skirt halves | 4 × 1 | +1@253 ×2, −1@134 ×2; 14 sep. (2 joining singularities) | same, ±10 mm | angle-based, none |
+//! | skirt_8_panels gores | 4 × 1 (hem 53°, ties) | none | none | angle-based, none |
+//! | shirt_lapel btorso | 6 × 1 | −1@26, −1@38..39 | −1@12..13, −1@27 | = harmonic |
+//! | shirt_lapel ftorso | 5 × 1 | −1@33..34 | −1@12..13 | = harmonic |
+//! | shirt_lapel collar_front | 1, 1, 2 (cusp) | none | none | angle-based, none |
+//! | waistbands, collar_back | 4 × 1 | none | none | angle-based, none |
+//!
+//! Same counts either way (Poincaré–Hopf fixes the sum), but MBO pulls every singularity 10–20 mm
+//! towards the boundary, where its separatrices cut thin patches; so `Auto` uses the harmonic
+//! field where singularities are needed, and the angle-based field (no singularity, no magnitude
+//! decay; on the circle skirt it removes the four ±1/4 the harmonic field places) where none is.
 //!
 //! Invariants of the result: one z per mesh vertex, |z| = 1 on the boundary; the mesh is
 //! [`unseam_mesh::mesh_garment`]'s, so seam samples match across pieces.
@@ -306,8 +325,8 @@ fn mbo(mesh: &PieceMesh, mut z: Vec<Vec2>, tau: f64) -> Result<Vec<Vec2>, String
             }
         }
     }
-    for i in nb..n {
-        entries.push(Triplet::new(i - nb, i - nb, mass[i]));
+    for (i, &m_i) in mass.iter().enumerate().skip(nb) {
+        entries.push(Triplet::new(i - nb, i - nb, m_i));
     }
     let a = SparseColMat::<usize, f64>::try_new_from_triplets(m, m, &entries)
         .map_err(|e| format!("cannot assemble the heat step: {e:?}"))?;

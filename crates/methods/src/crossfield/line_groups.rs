@@ -3,7 +3,7 @@
 //! subdivision's edges joins them; each group gets one integer ≥ 1 from its edges' lengths divided
 //! by `tile_mm` (the mean or the maximum: [`SizeRule`]).
 //!
-//! Invariant of the result: `tiles[piece][edge]` is equal on both edges of every patch's opposite
+//! Invariant of the result: no patch has both sizes 0; `tiles[piece][edge]` is equal on both edges of every patch's opposite
 //! sides and on the two sides of every seam edge pair.
 
 use super::arrangement::{Arrangement, EdgeKind};
@@ -38,6 +38,10 @@ pub struct Sizes {
     pub group: Vec<Vec<usize>>,
     /// Number of line groups.
     pub groups: usize,
+    /// Tiles along each edge by the thesis's rule alone (every group ≥ 1), for comparison.
+    pub tiles_thesis: Vec<Vec<u32>>,
+    /// Groups collapsed to zero tiles.
+    pub collapsed: usize,
 }
 
 struct UnionFind(Vec<usize>);
@@ -82,6 +86,7 @@ pub fn line_groups(
     layouts: &[PieceLayout],
     tile_mm: f64,
     rule: SizeRule,
+    collapse: bool,
 ) -> Result<Sizes, String> {
     let offset: Vec<usize> = layouts
         .iter()
@@ -151,18 +156,49 @@ pub fn line_groups(
         }
         group.push(gs);
     }
-    let size: Vec<u32> = lengths
+    let agg: Vec<f64> = lengths
         .iter()
-        .map(|ls| {
-            let agg = match rule {
-                SizeRule::Mean => ls.iter().sum::<f64>() / ls.len() as f64,
-                SizeRule::Max => ls.iter().copied().fold(0.0, f64::max),
-            };
-            ((agg / tile_mm).round() as u32).max(1)
+        .map(|ls| match rule {
+            SizeRule::Mean => ls.iter().sum::<f64>() / ls.len() as f64,
+            SizeRule::Max => ls.iter().copied().fold(0.0, f64::max),
         })
         .collect();
+    let mut size: Vec<u32> = agg.iter().map(|a| ((a / tile_mm).round() as u32).max(1)).collect();
+    // Beyond the thesis (ch. 7: "a quad cannot exceed the shortest patch edge"): a group shorter
+    // than half a tile takes zero tiles, shortest first, unless that would leave a patch with
+    // both sizes zero. Its patches collapse onto a grid line (a sliver between two nearly
+    // parallel lines no longer forces a row of squashed tiles on everything in its group).
+    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    for (pi, l) in layouts.iter().enumerate() {
+        for p in &l.patches {
+            pairs.push((group[pi][p.sides[0][0] / 2], group[pi][p.sides[1][0] / 2]));
+        }
+    }
+    let thesis = size.clone();
+    if collapse {
+        let mut candidates: Vec<usize> =
+            (0..agg.len()).filter(|&i| agg[i] < 0.5 * tile_mm).collect();
+        candidates.sort_by(|&a, &b| agg[a].total_cmp(&agg[b]).then(a.cmp(&b)));
+        for c in candidates {
+            let allowed = pairs.iter().all(|&(w, h)| {
+                let other = if w == c {
+                    h
+                } else if h == c {
+                    w
+                } else {
+                    return true;
+                };
+                other != c && size[other] > 0
+            });
+            if allowed {
+                size[c] = 0;
+            }
+        }
+    }
     let tiles = group.iter().map(|gs| gs.iter().map(|&id| size[id]).collect()).collect();
-    Ok(Sizes { tiles, group, groups: lengths.len() })
+    let tiles_thesis = group.iter().map(|gs| gs.iter().map(|&id| thesis[id]).collect()).collect();
+    let collapsed = size.iter().filter(|&&n| n == 0).count();
+    Ok(Sizes { tiles, group, groups: lengths.len(), tiles_thesis, collapsed })
 }
 
 fn seam_name(g: &Garment, a: SegmentRef, b: SegmentRef) -> String {

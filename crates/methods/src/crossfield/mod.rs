@@ -39,6 +39,8 @@ pub struct CrossfieldOptions {
     pub size_rule: SizeRule,
     /// Mesh spacing of the patch meshes, mm.
     pub spacing_mm: f64,
+    /// Let line groups shorter than half a tile take zero tiles (`line_groups`).
+    pub collapse_slivers: bool,
 }
 
 impl Default for CrossfieldOptions {
@@ -49,6 +51,7 @@ impl Default for CrossfieldOptions {
             max_rounds: 8,
             size_rule: SizeRule::Mean,
             spacing_mm: 6.0,
+            collapse_slivers: true,
         }
     }
 }
@@ -98,8 +101,17 @@ pub struct CrossfieldReport {
     pub alignment: AlignmentReport,
     /// Line groups.
     pub line_groups: usize,
-    /// Smallest and largest quad side, mm (edge length / its tiles).
+    /// Smallest and largest quad side, mm (edge length / its tiles; collapsed edges left out).
     pub quad_side_mm: (f64, f64),
+    /// The same with the thesis's sizes (every line group ≥ 1 tile), for comparison.
+    pub quad_side_thesis_mm: (f64, f64),
+    /// Line groups collapsed to zero tiles (slivers).
+    pub collapsed_groups: usize,
+    /// Pieces whose print is mirrored so that right-to-wrong seams continue it.
+    pub mirrored_pieces: Vec<String>,
+    /// Right-to-wrong seams the print cannot continue (p4 has no reflections; or the seams
+    /// ask a piece to be mirrored and not mirrored at once).
+    pub folded_seams: Vec<String>,
     /// Seconds per stage: field, alignment, patches, line groups, maps.
     pub timings_s: Vec<(&'static str, f64)>,
 }
@@ -164,7 +176,8 @@ pub fn crossfield(
     }
     timings.push(("patches", t0.elapsed().as_secs_f64()));
     let t0 = Instant::now();
-    let sizes = line_groups(g, &layouts, tile_mm, opts.size_rule).map_err(LayoutError::Layout)?;
+    let sizes = line_groups(g, &layouts, tile_mm, opts.size_rule, opts.collapse_slivers)
+        .map_err(LayoutError::Layout)?;
     let steps = patch_map::edge_steps(&layouts, &sizes, opts.spacing_mm);
     timings.push(("line groups", t0.elapsed().as_secs_f64()));
     let t0 = Instant::now();
@@ -188,19 +201,39 @@ pub fn crossfield(
         );
     }
     timings.push(("maps", t0.elapsed().as_secs_f64()));
-    let mut side = (f64::INFINITY, 0.0f64);
-    for (pi, l) in layouts.iter().enumerate() {
-        let mut quads = 0u64;
-        for p in &l.patches {
-            quads += sizes.tiles[pi][p.sides[0][0] / 2] as u64
-                * sizes.tiles[pi][p.sides[1][0] / 2] as u64;
-            for s in &p.sides {
-                let e = s[0] / 2;
-                let q = edge_length(&l.arrangement, e) / sizes.tiles[pi][e] as f64;
-                side = (side.0.min(q), side.1.max(q));
+    let range = |tiles: &Vec<Vec<u32>>| {
+        let mut side = (f64::INFINITY, 0.0f64);
+        for (pi, l) in layouts.iter().enumerate() {
+            for p in &l.patches {
+                for s in &p.sides {
+                    let e = s[0] / 2;
+                    if tiles[pi][e] > 0 {
+                        let q = edge_length(&l.arrangement, e) / tiles[pi][e] as f64;
+                        side = (side.0.min(q), side.1.max(q));
+                    }
+                }
             }
         }
-        pieces[pi].quads = quads;
+        side
+    };
+    let (quad_side_mm, quad_side_thesis_mm) = (range(&sizes.tiles), range(&sizes.tiles_thesis));
+    for (pi, l) in layouts.iter().enumerate() {
+        pieces[pi].quads = l
+            .patches
+            .iter()
+            .map(|p| {
+                sizes.tiles[pi][p.sides[0][0] / 2] as u64
+                    * sizes.tiles[pi][p.sides[1][0] / 2] as u64
+            })
+            .sum();
+    }
+    let (mirror, folded_seams) = mirror_sides(g, group.name);
+    let mut mirrored_pieces = Vec::new();
+    for (pi, m) in mirror.iter().enumerate() {
+        if *m {
+            mirror_piece(&mut out[pi]);
+            mirrored_pieces.push(g.pieces[pi].name.clone());
+        }
     }
     let parameterization = Parameterization {
         method: "crossfield".into(),
@@ -215,7 +248,11 @@ pub fn crossfield(
             pieces,
             alignment,
             line_groups: sizes.groups,
-            quad_side_mm: side,
+            quad_side_mm,
+            quad_side_thesis_mm,
+            collapsed_groups: sizes.collapsed,
+            mirrored_pieces,
+            folded_seams,
             timings_s: timings,
         },
     })
@@ -345,4 +382,72 @@ fn piece_arrangement(
         &inputs,
         &|seg| samples[seg],
     )
+}
+
+/// Which pieces to print mirrored (p4g): a right-to-wrong seam turns one piece over against the
+/// other, so the print continues across it only by a reflection in the seam's grid line — which
+/// p4g lacks (its mirrors are the diagonals). Printing one side mirrored (by x ↦ −x, *not* a
+/// symmetry of the print) supplies it; an ordinary seam then needs both sides alike. Solved by a breadth-first 2-colouring over the seams (first
+/// piece of each connected part unmirrored). Returns the colouring and the right-to-wrong seams
+/// that stay folded (all of them for p4, which has no reflections; under p4m/p4g those closing
+/// an odd cycle).
+fn mirror_sides(g: &Garment, group: GroupName) -> (Vec<bool>, Vec<String>) {
+    let n = g.pieces.len();
+    let mut colour: Vec<Option<bool>> = vec![None; n];
+    let mut folded = Vec::new();
+    let name =
+        |s: &unseam_garment::Seam| format!("{}~{}", g.segment_name(s.a), g.segment_name(s.b));
+    match group {
+        GroupName::P4 => {
+            folded.extend(g.seams.iter().filter(|s| s.same_direction).map(name));
+            return (vec![false; n], folded);
+        }
+        // Every seam edge lies on a grid line, which is a mirror of p4m: the reflection that
+        // carries the print across a right-to-wrong seam is in the group already.
+        GroupName::P4m => return (vec![false; n], folded),
+        _ => {}
+    }
+    for root in 0..n {
+        if colour[root].is_some() {
+            continue;
+        }
+        colour[root] = Some(false);
+        let mut queue = std::collections::VecDeque::from([root]);
+        while let Some(p) = queue.pop_front() {
+            let cp = colour[p].unwrap_or(false);
+            for s in &g.seams {
+                let other = if s.a.piece == p {
+                    s.b.piece
+                } else if s.b.piece == p {
+                    s.a.piece
+                } else {
+                    continue;
+                };
+                let want = cp ^ s.same_direction;
+                match colour[other] {
+                    None => {
+                        colour[other] = Some(want);
+                        queue.push_back(other);
+                    }
+                    Some(c) if c != want => {
+                        let nm = name(s);
+                        if !folded.contains(&nm) {
+                            folded.push(nm);
+                        }
+                    }
+                    Some(_) => {}
+                }
+            }
+        }
+    }
+    (colour.into_iter().map(|c| c.unwrap_or(false)).collect(), folded)
+}
+
+/// Mirror a piece's print by x ↦ −x, which keeps the lattice of 4-fold centres: its patch cuts
+/// stay continuous (M·g·M⁻¹ is in p4g for every rotation or translation g of the layout).
+fn mirror_piece(p: &mut unseam_param::PieceParam) {
+    let f = |q: kurbo::Point| kurbo::Point::new(-q.x, q.y);
+    for t in &mut p.uv {
+        *t = t.map(f);
+    }
 }

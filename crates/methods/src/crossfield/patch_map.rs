@@ -12,6 +12,9 @@
 //! convex, Tutte's theorem makes the map one-to-one (no flips); a triangle left with all three
 //! corners on one side is split at its centroid first.
 //!
+//! A collapsed patch (one size 0, a sliver: `line_groups`) maps onto a segment of a grid line;
+//! its triangles are degenerate in pattern space but the print stays continuous past it.
+//!
 //! Invariant: vertices on a subdivision edge are shared (one index) by the patches on both sides;
 //! each triangle's pattern points are its own patch's.
 
@@ -110,7 +113,9 @@ pub fn map_piece(
             .map_err(|e| format!("patch {}: {e}", patch.face))?;
         let m = ring.len();
         let mut pv = pv;
-        split_flat_triangles(&mut pv, &mut pt, &ring_uv, m);
+        if w > 0.0 && h > 0.0 {
+            split_flat_triangles(&mut pv, &mut pt, &ring_uv, m);
+        }
         let fixed: Vec<u32> = (0..m as u32).collect();
         let solver = HarmonicSolver::new(&pv, &pt, &fixed)
             .map_err(|e| format!("patch {}: {e}", patch.face))?;

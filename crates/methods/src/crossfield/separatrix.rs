@@ -12,12 +12,18 @@
 //!   [`CORNER_RADIUS_MM`] of a corner the end is [`StreamEnd::Corner`] and the last point the
 //!   corner, else [`StreamEnd::Boundary`] `{ segment, s }` with the last point the exact curve
 //!   point at normalised arclength s;
-//! - the step passes within [`SINGULARITY_RADIUS`] × edge of a singularity (not the one it
-//!   started from): [`StreamEnd::Singularity`], last point = the singularity;
-//! - the step passes within [`CORNER_RADIUS_MM`] of a corner (not the start corner):
-//!   [`StreamEnd::Corner`], last point = the corner;
+//! - the step passes within [`SINGULARITY_RADIUS`] × edge of a singularity: [`StreamEnd::Singularity`],
+//!   last point = the singularity;
+//! - the step passes within [`CORNER_RADIUS_MM`] of a corner: [`StreamEnd::Corner`], last point =
+//!   the corner;
 //! - the length exceeds [`LENGTH_LIMIT_PERIMETERS`] × the piece's perimeter (a closed or
-//!   spiralling streamline): [`trace_streamline`] returns `None`.
+//!   spiralling streamline), or the start lies outside the mesh and [`MAX_OUTSIDE_STEPS`] steps do
+//!   not enter it (a start on the boundary with `direction` pointing out of the piece):
+//!   [`trace_streamline`] returns `None`.
+//!
+//! A singularity or corner within its radius of the start (the one a separatrix leaves) ends the
+//! streamline only after it has run 10 radii. A start exactly on the boundary with `direction`
+//! pointing outwards ends at once on the boundary next to the start.
 //!
 //! Separatrices of a piece ([`trace_separatrices`]): 4 − index_quarters from every singularity
 //! along the directions of eq. 6.7, and 1 − valence from every corner with valence ≤ −1 (a reflex
@@ -39,6 +45,9 @@ pub const SINGULARITY_RADIUS: f64 = 0.4;
 pub const CORNER_RADIUS_MM: f64 = 0.5;
 /// A streamline longer than this many piece perimeters is abandoned.
 pub const LENGTH_LIMIT_PERIMETERS: f64 = 2.0;
+/// A streamline starting outside the mesh (on a curve that bulges past its samples) gets this
+/// many steps to enter it.
+pub const MAX_OUTSIDE_STEPS: usize = 20;
 
 /// The separatrices of one piece and what went wrong tracing them.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -68,7 +77,7 @@ impl<'a> Locator<'a> {
             lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
             hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
         }
-        if f.triangles.is_empty() || !(cell > 0.0) || !(hi.x >= lo.x) {
+        if f.triangles.is_empty() || cell.is_nan() || cell <= 0.0 || hi.x.is_nan() || hi.x < lo.x {
             return None;
         }
         let nx = (((hi.x - lo.x) / cell).ceil() as usize).max(1);
@@ -321,12 +330,11 @@ fn trace_with(
     direction: Vec2,
 ) -> Option<Streamline> {
     let h = STEP_FRACTION * edge;
-    if !(h > 0.0) {
+    if h.is_nan() || h <= 0.0 {
         return None;
     }
     let r_sing = SINGULARITY_RADIUS * edge;
     let limit = LENGTH_LIMIT_PERIMETERS * pc.perimeter();
-    let max_outside_steps = 20;
     let mut dir = unit(direction)?;
     let mut first_free = matches!(start_end, StreamEnd::Singularity(_));
     let mut pts = vec![start];
@@ -345,7 +353,7 @@ fn trace_with(
         if loc.locate(q).is_none() {
             if inside {
                 let (segment, s, x) = boundary_exit(pc, &f.field, p, q)?;
-                let end = match nearest_corner(f, x, start_end, length) {
+                let end = match nearest_corner(f, x, start, length) {
                     Some(c) => {
                         pts.push(f.corners[c].point);
                         StreamEnd::Corner(c)
@@ -358,7 +366,7 @@ fn trace_with(
                 return Some(Streamline { points: pts, start: start_end, end });
             }
             outside_steps += 1;
-            if outside_steps > max_outside_steps {
+            if outside_steps > MAX_OUTSIDE_STEPS {
                 return None;
             }
         } else {
@@ -366,7 +374,7 @@ fn trace_with(
         }
         // Singularities passed on this step.
         let hit = f.singularities.iter().enumerate().find(|&(i, s)| {
-            let own = start_end == StreamEnd::Singularity(i);
+            let own = start_end == StreamEnd::Singularity(i) || s.point.distance(start) < r_sing;
             (!own || length > 10.0 * r_sing) && segment_distance(p, q, s.point) < r_sing
         });
         if let Some((i, s)) = hit {
@@ -378,7 +386,8 @@ fn trace_with(
             });
         }
         let corner = f.corners.iter().enumerate().find(|&(i, c)| {
-            let own = start_end == StreamEnd::Corner(i);
+            let own =
+                start_end == StreamEnd::Corner(i) || c.point.distance(start) < CORNER_RADIUS_MM;
             (!own || length > 10.0 * CORNER_RADIUS_MM)
                 && segment_distance(p, q, c.point) < CORNER_RADIUS_MM
         });
@@ -393,14 +402,14 @@ fn trace_with(
     None
 }
 
-/// The corner within [`CORNER_RADIUS_MM`] of boundary point x (not the start corner right after
-/// leaving it).
-fn nearest_corner(f: &PieceCrossField, x: Point, start: StreamEnd, length: f64) -> Option<usize> {
+/// The corner within [`CORNER_RADIUS_MM`] of boundary point x (not a corner at the start right
+/// after leaving it).
+fn nearest_corner(f: &PieceCrossField, x: Point, start: Point, length: f64) -> Option<usize> {
     f.corners
         .iter()
         .enumerate()
-        .filter(|&(i, c)| {
-            (start != StreamEnd::Corner(i) || length > 10.0 * CORNER_RADIUS_MM)
+        .filter(|&(_, c)| {
+            (c.point.distance(start) >= CORNER_RADIUS_MM || length > 10.0 * CORNER_RADIUS_MM)
                 && c.point.distance(x) < CORNER_RADIUS_MM
         })
         .min_by(|a, b| a.1.point.distance(x).total_cmp(&b.1.point.distance(x)))
