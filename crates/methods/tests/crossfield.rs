@@ -1,0 +1,209 @@
+//! Method `crossfield` (issue 8) on the shared GarmentCode garments, judged by
+//! `unseam_metrics::evaluate` (seam and in-piece continuity modulo the group, flips), plus the
+//! layout's own invariants (every face four-sided, every seam's streamline ends paired).
+//!
+//! `cargo test --release -p unseam-methods --test crossfield -- --nocapture` prints the table of
+//! the issue's must-show (per piece singularities, patches, quads; distortion beside `shape` and
+//! `naive`).
+
+use std::path::PathBuf;
+use unseam_garment::{Garment, load_garment};
+use unseam_mesh::{MeshOptions, mesh_garment};
+use unseam_methods::crossfield::{CrossfieldOptions, crossfield};
+use unseam_methods::naive::naive;
+use unseam_methods::shape::{ShapeOptions, shape};
+use unseam_metrics::{Metrics, evaluate};
+use unseam_wallpaper::{Group, GroupName};
+
+fn garment(name: &str) -> Garment {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/data/garmentcode")
+        .join(format!("{name}.json"));
+    match load_garment(&path) {
+        Ok(l) => l.garment,
+        Err(e) => panic!("{}: {e}", path.display()),
+    }
+}
+
+const TILE_MM: f64 = 60.0;
+const GROUPS: [GroupName; 3] = [GroupName::P4, GroupName::P4m, GroupName::P4g];
+
+fn conformal_p95(m: &Metrics) -> f64 {
+    m.overall.conformal.map_or(f64::NAN, |d| d.p95)
+}
+
+/// The properties every p4-family run must have, on a garment whose layout is all quads.
+fn assert_continuous(name: &str, group: GroupName) -> Metrics {
+    let g = garment(name);
+    let grp = Group::new(group);
+    let r = match crossfield(&g, &grp, TILE_MM, &CrossfieldOptions::default()) {
+        Ok(r) => r,
+        Err(e) => panic!("{name} {group}: {e}"),
+    };
+    for p in &r.report.pieces {
+        assert!(
+            p.not_quads.is_empty(),
+            "{name}: piece {} has faces that are not four-sided: {:?}",
+            p.name,
+            p.not_quads
+        );
+        assert!(p.patches > 0 && p.quads > 0, "{name}: piece {} has no patch", p.name);
+    }
+    assert!(
+        r.report.alignment.unmatched.is_empty(),
+        "{name}: unpaired seam ends {:?}",
+        r.report.alignment.unmatched
+    );
+    let m = evaluate(&g, &r.parameterization, &grp);
+    assert!(m.problems.is_empty(), "{name} {group}: {:?}", m.problems);
+    assert!(m.overall.c0_max_mm <= 0.01, "{name} {group}: seam C0 {} mm", m.overall.c0_max_mm);
+    assert!(
+        m.overall.cut_c0_max_mm <= 0.01,
+        "{name} {group}: in-piece C0 {} mm",
+        m.overall.cut_c0_max_mm
+    );
+    assert_eq!(m.overall.flipped, 0, "{name} {group}: flipped triangles");
+    assert!(m.overall.coverage > 0.999, "{name} {group}: coverage {}", m.overall.coverage);
+    let folded: Vec<&str> =
+        m.seams.iter().filter(|s| s.folded()).map(|s| s.name.as_str()).collect();
+    assert!(folded.is_empty(), "{name} {group}: folded seams {folded:?}");
+    m
+}
+
+#[test]
+fn tshirt_is_continuous_under_p4_p4m_p4g() {
+    for group in GROUPS {
+        assert_continuous("tshirt", group);
+    }
+}
+
+#[test]
+fn pants_are_continuous_under_p4_p4m_p4g() {
+    for group in GROUPS {
+        assert_continuous("pants", group);
+    }
+}
+
+#[test]
+fn skirts_are_continuous_under_p4_p4m_p4g() {
+    for name in ["skirt_8_panels", "circle_skirt"] {
+        for group in GROUPS {
+            assert_continuous(name, group);
+        }
+    }
+}
+
+/// shirt_lapel: each collar-front piece keeps one face that is not four-sided (a known limit,
+/// reported, not hidden): the method names it, the rest of the garment is continuous, and the
+/// four right-to-wrong collar seams are continuous under p4m/p4g (mirrored collar for p4g) and
+/// reported as not continuous under p4.
+#[test]
+fn shirt_lapel_reports_its_non_quad_faces_and_mirrors_for_right_to_wrong_seams() {
+    let g = garment("shirt_lapel");
+    for group in GROUPS {
+        let grp = Group::new(group);
+        let r = crossfield(&g, &grp, TILE_MM, &CrossfieldOptions::default()).expect("layout");
+        let bad: Vec<&str> = r
+            .report
+            .pieces
+            .iter()
+            .filter(|p| !p.not_quads.is_empty())
+            .map(|p| p.name.as_str())
+            .collect();
+        assert_eq!(bad, ["left_collar_front", "right_collar_front"], "{group}");
+        let right_to_wrong = g.seams.iter().filter(|s| s.same_direction).count();
+        assert_eq!(right_to_wrong, 4);
+        assert_eq!(
+            r.report.folded_seams.len(),
+            if group == GroupName::P4 { 4 } else { 0 },
+            "{group}"
+        );
+        let m = evaluate(&g, &r.parameterization, &grp);
+        assert_eq!(m.overall.flipped, 0);
+        assert!(m.overall.cut_c0_max_mm <= 0.01);
+        // Every seam away from the collar fronts is continuous.
+        for s in &m.seams {
+            if !s.name.contains("collar_front") {
+                assert!(s.c0_max_mm <= 0.01, "{group}: {} {} mm", s.name, s.c0_max_mm);
+            }
+        }
+        let folded = m.seams.iter().filter(|s| s.folded()).count();
+        assert_eq!(folded, if group == GroupName::P4 { 4 } else { 0 }, "{group}");
+    }
+}
+
+/// Collapsing sliver line groups (beyond thesis ch. 7) raises the smallest quad on the tshirt
+/// while keeping everything continuous.
+#[test]
+fn collapsing_slivers_raises_the_smallest_quad() {
+    let g = garment("tshirt");
+    let grp = Group::new(GroupName::P4);
+    let on = crossfield(&g, &grp, TILE_MM, &CrossfieldOptions::default()).expect("layout");
+    let off = crossfield(
+        &g,
+        &grp,
+        TILE_MM,
+        &CrossfieldOptions { collapse_slivers: false, ..Default::default() },
+    )
+    .expect("layout");
+    assert!(on.report.collapsed_groups > 0);
+    assert_eq!(off.report.collapsed_groups, 0);
+    assert_eq!(on.report.quad_side_thesis_mm, off.report.quad_side_mm);
+    assert!(
+        on.report.quad_side_mm.0 > 2.0 * off.report.quad_side_mm.0,
+        "{:?} vs {:?}",
+        on.report.quad_side_mm,
+        off.report.quad_side_mm
+    );
+}
+
+/// The issue's table: per garment and piece the singularity / patch / quad counts, and the
+/// distortion of crossfield beside shape and naive (p4, 60 mm).
+#[test]
+#[ignore = "prints the must-show table; run with --ignored --nocapture"]
+fn must_show_table() {
+    println!("| garment | piece | singularities | separatrices | continued | patches | quads |");
+    println!("|---|---|---|---|---|---|---|");
+    let grp = Group::new(GroupName::P4);
+    let mut rows = Vec::new();
+    for name in ["tshirt", "pants", "skirt_8_panels", "circle_skirt", "shirt_lapel"] {
+        let g = garment(name);
+        let r = crossfield(&g, &grp, TILE_MM, &CrossfieldOptions::default()).expect("layout");
+        for p in &r.report.pieces {
+            println!(
+                "| {name} | {} | {} | {} | {} | {} | {} |",
+                p.name, p.singularities, p.separatrices, p.continuations, p.patches, p.quads
+            );
+        }
+        let cf = evaluate(&g, &r.parameterization, &grp);
+        let sh = shape(&g, &grp, TILE_MM, &ShapeOptions::default()).expect("shape");
+        let sh = evaluate(&g, &sh.parameterization, &grp);
+        let mesh = mesh_garment(&g, &MeshOptions::default()).expect("mesh");
+        let nv = evaluate(&g, &naive(&g, &mesh, &grp, TILE_MM), &grp);
+        rows.push(format!(
+            "| {name} | {:.4} / {:.4} / {:.1} | {:.3} / {:.3} / {:.3} | {:.3} / {:.3} / {:.3} | {:.1}–{:.1} (thesis rule {:.1}–{:.1}) | {:?} |",
+            cf.overall.c0_max_mm,
+            sh.overall.c0_max_mm,
+            nv.overall.c0_max_mm,
+            conformal_p95(&cf),
+            conformal_p95(&sh),
+            conformal_p95(&nv),
+            cf.overall.scale.map_or(f64::NAN, |d| d.median),
+            sh.overall.scale.map_or(f64::NAN, |d| d.median),
+            nv.overall.scale.map_or(f64::NAN, |d| d.median),
+            r.report.quad_side_mm.0,
+            r.report.quad_side_mm.1,
+            r.report.quad_side_thesis_mm.0,
+            r.report.quad_side_thesis_mm.1,
+            r.report.timings_s.iter().map(|(k, v)| format!("{k} {v:.3}")).collect::<Vec<_>>(),
+        ));
+    }
+    println!();
+    println!(
+        "| garment | seam C0 max mm (crossfield / shape / naive) | conformal p95 | scale median | quad side mm | crossfield stage s |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for r in rows {
+        println!("{r}");
+    }
+}
