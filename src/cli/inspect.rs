@@ -134,7 +134,11 @@ fn report(loaded: &Loaded, source: &str) -> String {
             let sewn = match g.seam_of(r) {
                 Some((k, is_b)) => {
                     let seam = &g.seams[k];
-                    g.segment_name(if is_b { seam.a } else { seam.b })
+                    format!(
+                        "{} ({})",
+                        g.segment_name(if is_b { seam.a } else { seam.b }),
+                        unseam_render::seam_label(k)
+                    )
                 }
                 None => "-".to_string(),
             };
@@ -156,7 +160,7 @@ fn report(loaded: &Loaded, source: &str) -> String {
             "opposite: a(s) meets b(1-s)"
         };
         seams.push(vec![
-            k.to_string(),
+            unseam_render::seam_label(k),
             g.segment_name(s.a),
             format!("{la:.2}"),
             g.segment_name(s.b),

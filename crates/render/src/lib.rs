@@ -35,6 +35,7 @@ pub use frame::{MM_PER_INCH, PieceFrame};
 pub use glb::{GlbPiece, garment_glb};
 pub use layout::{Layout, Placed, pack};
 pub use marks::{CUT_WIDTH_MM, Marks, PieceMarks, STITCH_WIDTH_MM};
+pub use mesh_figure::seam_label;
 pub use names::file_stems;
 pub use obj::{ExportPiece, garment_obj, world_m};
 pub use overview::{LAYOUT_PNG_DPI, PREVIEW_WIDTH_PX, layout_png, prepare_pieces, preview_png};

@@ -49,13 +49,10 @@ pub struct MeshFigure<'a> {
     pub pieces: Vec<FigurePiece<'a>>,
 }
 
-/// The label of seam i: A … Z, then A2 … Z2, A3 …
+/// The label of seam i (0-based, garment seam order): S1, S2, … — the same in `unseam inspect`,
+/// the mesh figure and the run's preview.
 pub fn seam_label(i: usize) -> String {
-    let letter = char::from(b'A' + (i % 26) as u8);
-    match i / 26 {
-        0 => letter.to_string(),
-        k => format!("{letter}{}", k + 1),
-    }
+    format!("S{}", i + 1)
 }
 
 /// The colour of seam i (RGB): hues a golden angle apart, saturated and darkish so they read on
@@ -349,9 +346,8 @@ mod tests {
 
     #[test]
     fn labels_and_colours_are_distinct() {
-        assert_eq!(seam_label(0), "A");
-        assert_eq!(seam_label(25), "Z");
-        assert_eq!(seam_label(26), "A2");
+        assert_eq!(seam_label(0), "S1");
+        assert_eq!(seam_label(25), "S26");
         let colours: std::collections::HashSet<[u8; 3]> = (0..20).map(seam_colour).collect();
         assert_eq!(colours.len(), 20);
     }

@@ -114,7 +114,7 @@ pub fn preview_png(
         canvas.label(&p.name, x as f32, (y - label_h + 4.0) as f32, 2.0, [0, 0, 0]);
     }
     for (n, seam) in garment.seams.iter().enumerate() {
-        let text = format!("S{}", n + 1);
+        let text = crate::seam_label(n);
         for side in [seam.a, seam.b] {
             let seg = garment.segment(side);
             let q = seg.curve.point_at_normalized_arclen(0.5, ARCLEN_ACCURACY_MM);
