@@ -3,7 +3,7 @@
 //! crossfield's patch boundaries). Computed from the parameterization alone.
 //!
 //! For an interior edge (v0, v1) with triangles t and t′: the element g of the group that best
-//! aligns t′'s pattern point with t's at a generic point of the edge (fraction 0.3183 from v0, so
+//! aligns t′'s pattern point with t's at a generic point of the edge (fraction 0.2917 from v0, so
 //! it does not sit on a rotation centre or mirror, where the best element is ambiguous) is chosen
 //! by `Group::nearest_element`; the mismatch is max over v0, v1 of |uv_t(v) − g(uv_t′(v))|, in mm
 //! of printed fabric (× tile_mm). Since both maps are affine along the edge, the mismatch along
@@ -49,7 +49,7 @@ pub fn cut_continuity(piece: &PieceParam, group: &Group, tile_mm: f64) -> CutCon
             continue;
         }
         out.cut_edges += 1;
-        let t = 0.3183;
+        let t = 0.2917;
         let (g, _) = group.nearest_element(u0.lerp(u1, t), w0.lerp(w1, t));
         let d = (u0 - g.apply(w0)).hypot().max((u1 - g.apply(w1)).hypot()) * tile_mm;
         out.c0_max_mm = out.c0_max_mm.max(d);

@@ -23,6 +23,18 @@ pub struct PieceField {
     pub z: Vec<Vec2>,
 }
 
+impl PieceField {
+    /// True when the invariants hold: one z per vertex, every triangle and boundary record names
+    /// an existing vertex. The field stages return nothing (no singularity, no streamline) for a
+    /// field that fails this, instead of indexing out of range.
+    pub fn is_consistent(&self) -> bool {
+        let n = self.vertices.len();
+        self.z.len() == n
+            && self.triangles.iter().all(|t| t.iter().all(|&i| (i as usize) < n))
+            && self.boundary.iter().all(|b| (b.vertex as usize) < n)
+    }
+}
+
 /// A boundary corner: a joint between two segments where the boundary turns.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Corner {

@@ -72,6 +72,9 @@ struct Locator<'a> {
 
 impl<'a> Locator<'a> {
     fn new(f: &'a PieceField, cell: f64) -> Option<Self> {
+        if !f.is_consistent() {
+            return None;
+        }
         let (mut lo, mut hi) = (Point::new(f64::MAX, f64::MAX), Point::new(f64::MIN, f64::MIN));
         for p in &f.vertices {
             lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
@@ -199,7 +202,7 @@ fn segment_distance(p: Point, q: Point, c: Point) -> f64 {
 
 fn mean_boundary_edge(f: &PieceField) -> f64 {
     let nb = f.boundary.len();
-    if nb < 2 {
+    if nb < 2 || !f.is_consistent() {
         return 0.0;
     }
     let sum: f64 = (0..nb)
@@ -304,8 +307,11 @@ fn boundary_exit(piece: &Piece, f: &PieceField, p: Point, q: Point) -> Option<(u
 /// a small radius of a singularity or a corner (see the module doc for the exact ends); `None` if
 /// it exceeds the length limit, the piece index is invalid, the field is empty or `direction` is
 /// zero. `start_end` is the StreamEnd recorded as its start; when it is a singularity the first
-/// step follows `direction` itself (the field vanishes there), and the start singularity or corner
-/// does not end the streamline.
+/// step follows `direction` itself (the field vanishes there). A singularity or corner at the
+/// start ends the streamline only once it has run 10 of its radii (so a loop back to it is seen).
+/// A start on the boundary should have `direction` pointing into the piece (e.g. the inward
+/// normal); pointing out, the streamline ends at once on the boundary beside the start, or is
+/// `None` when the start lies just outside the sampled polygon.
 pub fn trace_streamline(
     garment: &Garment,
     piece: usize,

@@ -90,6 +90,13 @@ pub fn find_singularities(
     corners: &[Corner],
     spacing_mm: f64,
 ) -> FoundSingularities {
+    if !field.is_consistent() {
+        return FoundSingularities {
+            singularities: Vec::new(),
+            cancelled_pairs: 0,
+            corner_omitted: 0,
+        };
+    }
     let nb = field.boundary.len();
     // Boundary vertices at a corner (a joint with valence ≠ 0).
     let mut is_corner = vec![false; field.vertices.len()];
@@ -151,6 +158,9 @@ pub fn find_singularities(
 /// The Jacobian (a, b, c, d) of (F, G) in triangle `t` (eq. 6.5–6.6, constant per triangle).
 pub fn triangle_jacobian(field: &PieceField, t: usize) -> Option<[f64; 4]> {
     let tri = field.triangles.get(t)?;
+    if tri.iter().any(|&i| i as usize >= field.vertices.len() || i as usize >= field.z.len()) {
+        return None;
+    }
     let p = tri.map(|i| field.vertices[i as usize]);
     let z = tri.map(|i| field.z[i as usize]);
     let double_area = (p[1] - p[0]).cross(p[2] - p[0]);
@@ -235,4 +245,73 @@ pub fn separatrix_directions(field: &PieceField, s: &Singularity) -> (Vec<f64>, 
         .map(|k| (best.1 + 2.0 * PI * k as f64 / expected as f64).rem_euclid(2.0 * PI))
         .collect();
     (out, true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A square grid mesh of (n+1)² vertices at unit spacing with z = zf(position).
+    fn grid(n: u32, zf: impl Fn(Point) -> Vec2) -> PieceField {
+        let mut vertices = Vec::new();
+        for j in 0..=n {
+            for i in 0..=n {
+                vertices.push(Point::new(f64::from(i), f64::from(j)));
+            }
+        }
+        let id = |i: u32, j: u32| j * (n + 1) + i;
+        let mut triangles = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                triangles.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                triangles.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        let z = vertices.iter().map(|&p| zf(p)).collect();
+        PieceField { vertices, triangles, boundary: Vec::new(), z }
+    }
+
+    fn mul(a: Vec2, b: Vec2) -> Vec2 {
+        Vec2::new(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x)
+    }
+
+    #[test]
+    fn linear_fields_give_one_singularity_with_three_or_five_separatrices() {
+        let c = Point::new(4.3, 5.6);
+        for (sign, want) in [(1.0, 3usize), (-1.0, 5)] {
+            let f = grid(10, |p| Vec2::new(p.x - c.x, sign * (p.y - c.y)));
+            let found = find_singularities(&f, &[], 1.0);
+            assert_eq!(found.singularities.len(), 1);
+            let s = found.singularities[0];
+            assert_eq!(s.index_quarters, sign as i32);
+            assert!(s.point.distance(c) < 1e-9, "{:?}", s.point);
+            let (dirs, fallback) = separatrix_directions(&f, &s);
+            assert!(!fallback);
+            assert_eq!(dirs.len(), want);
+            // z = w: θ = 2πk/3; z = w̄: θ = 2πk/5.
+            for (k, th) in dirs.iter().enumerate() {
+                let expect = 2.0 * PI * k as f64 / want as f64;
+                assert!((th - expect).abs() < 1e-9, "{th} vs {expect}");
+            }
+        }
+    }
+
+    #[test]
+    fn close_pair_in_a_vanishing_field_is_cancelled_as_noise() {
+        let (a, b) = (Point::new(4.5, 5.2), Point::new(6.4, 5.3));
+        let pair = |scale: f64| {
+            move |p: Point| {
+                let u = Vec2::new(p.x - a.x, p.y - a.y);
+                let v = Vec2::new(p.x - b.x, -(p.y - b.y));
+                mul(u, v) * scale
+            }
+        };
+        let weak = find_singularities(&grid(10, pair(0.002)), &[], 1.0);
+        assert_eq!((weak.singularities.len(), weak.cancelled_pairs), (0, 1));
+        let strong = find_singularities(&grid(10, pair(1.0)), &[], 1.0);
+        assert_eq!(strong.cancelled_pairs, 0);
+        let mut q: Vec<i32> = strong.singularities.iter().map(|s| s.index_quarters).collect();
+        q.sort_unstable();
+        assert_eq!(q, vec![-1, 1]);
+    }
 }
