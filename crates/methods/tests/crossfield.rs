@@ -93,43 +93,46 @@ fn skirts_are_continuous_under_p4_p4m_p4g() {
     }
 }
 
-/// shirt_lapel: each collar-front piece keeps one face that is not four-sided (a known limit,
-/// reported, not hidden): the method names it, the rest of the garment is continuous, and the
-/// four right-to-wrong collar seams are continuous under p4m/p4g (mirrored collar for p4g) and
-/// reported as not continuous under p4.
+/// shirt_lapel: its collar fronts are triangles with a 28° tip (a double corner: a patch with a
+/// degenerate side), and four right-to-wrong collar seams. Under p4m (mirror in the seam's grid
+/// line) and p4g (collar printed mirrored) everything is continuous; under p4 (no reflections)
+/// exactly those four seams are reported and measured as folded, the rest continuous.
 #[test]
-fn shirt_lapel_reports_its_non_quad_faces_and_mirrors_for_right_to_wrong_seams() {
-    let g = garment("shirt_lapel");
-    for group in GROUPS {
-        let grp = Group::new(group);
-        let r = crossfield(&g, &grp, TILE_MM, &CrossfieldOptions::default()).expect("layout");
-        let bad: Vec<&str> = r
-            .report
-            .pieces
-            .iter()
-            .filter(|p| !p.not_quads.is_empty())
-            .map(|p| p.name.as_str())
-            .collect();
-        assert_eq!(bad, ["left_collar_front", "right_collar_front"], "{group}");
-        let right_to_wrong = g.seams.iter().filter(|s| s.same_direction).count();
-        assert_eq!(right_to_wrong, 4);
-        assert_eq!(
-            r.report.folded_seams.len(),
-            if group == GroupName::P4 { 4 } else { 0 },
-            "{group}"
-        );
-        let m = evaluate(&g, &r.parameterization, &grp);
-        assert_eq!(m.overall.flipped, 0);
-        assert!(m.overall.cut_c0_max_mm <= 0.01);
-        // Every seam away from the collar fronts is continuous.
-        for s in &m.seams {
-            if !s.name.contains("collar_front") {
-                assert!(s.c0_max_mm <= 0.01, "{group}: {} {} mm", s.name, s.c0_max_mm);
-            }
-        }
-        let folded = m.seams.iter().filter(|s| s.folded()).count();
-        assert_eq!(folded, if group == GroupName::P4 { 4 } else { 0 }, "{group}");
+fn shirt_lapel_is_continuous_under_p4m_p4g_and_names_its_right_to_wrong_seams_under_p4() {
+    assert_continuous("shirt_lapel", GroupName::P4m);
+    let m = assert_continuous_but_right_to_wrong("shirt_lapel", GroupName::P4g);
+    assert_eq!(m, 0);
+    assert_eq!(assert_continuous_but_right_to_wrong("shirt_lapel", GroupName::P4), 4);
+}
+
+/// Like [`assert_continuous`] except on right-to-wrong seams; returns how many of those fold.
+fn assert_continuous_but_right_to_wrong(name: &str, group: GroupName) -> usize {
+    let g = garment(name);
+    let grp = Group::new(group);
+    let r = crossfield(&g, &grp, TILE_MM, &CrossfieldOptions::default()).expect("layout");
+    assert!(
+        r.report.pieces.iter().all(|p| p.not_quads.is_empty()),
+        "{name} {group}: not four-sided"
+    );
+    let right_to_wrong: Vec<String> = g
+        .seams
+        .iter()
+        .filter(|s| s.same_direction)
+        .map(|s| format!("{}~{}", g.segment_name(s.a), g.segment_name(s.b)))
+        .collect();
+    assert_eq!(right_to_wrong.len(), 4);
+    let expected: Vec<String> =
+        if group == GroupName::P4 { right_to_wrong.clone() } else { Vec::new() };
+    assert_eq!(r.report.folded_seams, expected, "{group}");
+    let m = evaluate(&g, &r.parameterization, &grp);
+    assert!(m.problems.is_empty(), "{:?}", m.problems);
+    assert_eq!(m.overall.flipped, 0);
+    assert!(m.overall.cut_c0_max_mm <= 0.01);
+    assert!(m.overall.coverage > 0.999);
+    for s in m.seams.iter().filter(|s| !right_to_wrong.contains(&s.name)) {
+        assert!(s.c0_max_mm <= 0.01 && !s.folded(), "{group}: {} {} mm", s.name, s.c0_max_mm);
     }
+    m.seams.iter().filter(|s| s.folded()).count()
 }
 
 /// Collapsing sliver line groups (beyond thesis ch. 7) raises the smallest quad on the tshirt

@@ -102,6 +102,10 @@ pub fn line_groups(
         for p in &l.patches {
             for (a, b) in [(0, 2), (1, 3)] {
                 let (sa, sb) = (&p.sides[a], &p.sides[b]);
+                // A degenerate side takes its opposite side's count: nothing to join.
+                if sa.is_empty() || sb.is_empty() {
+                    continue;
+                }
                 if sa.len() != 1 || sb.len() != 1 {
                     return Err(format!(
                         "piece '{}': patch {} has a side made of several edges (a T-junction)",
@@ -171,7 +175,7 @@ pub fn line_groups(
     let mut pairs: Vec<(usize, usize)> = Vec::new();
     for (pi, l) in layouts.iter().enumerate() {
         for p in &l.patches {
-            pairs.push((group[pi][p.sides[0][0] / 2], group[pi][p.sides[1][0] / 2]));
+            pairs.push((group[pi][p.sizing_edge(0) / 2], group[pi][p.sizing_edge(1) / 2]));
         }
     }
     let thesis = size.clone();

@@ -185,11 +185,15 @@ pub fn crossfield(
     let params: Vec<Result<unseam_param::PieceParam, String>> = (0..g.pieces.len())
         .into_par_iter()
         .map(|pi| {
+            let seam_segments: Vec<bool> = (0..g.pieces[pi].boundary.len())
+                .map(|segment| g.seam_of(SegmentRef { piece: pi, segment }).is_some())
+                .collect();
             patch_map::map_piece(
                 &g.pieces[pi],
                 &layouts[pi],
                 &sizes.tiles[pi],
                 &steps[pi],
+                &seam_segments,
                 &mesh_opts,
             )
         })
@@ -205,7 +209,7 @@ pub fn crossfield(
         let mut side = (f64::INFINITY, 0.0f64);
         for (pi, l) in layouts.iter().enumerate() {
             for p in &l.patches {
-                for s in &p.sides {
+                for s in p.sides.iter().filter(|s| !s.is_empty()) {
                     let e = s[0] / 2;
                     if tiles[pi][e] > 0 {
                         let q = edge_length(&l.arrangement, e) / tiles[pi][e] as f64;
@@ -222,8 +226,8 @@ pub fn crossfield(
             .patches
             .iter()
             .map(|p| {
-                sizes.tiles[pi][p.sides[0][0] / 2] as u64
-                    * sizes.tiles[pi][p.sides[1][0] / 2] as u64
+                sizes.tiles[pi][p.sizing_edge(0) / 2] as u64
+                    * sizes.tiles[pi][p.sizing_edge(1) / 2] as u64
             })
             .sum();
     }

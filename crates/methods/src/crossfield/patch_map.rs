@@ -25,6 +25,10 @@ use unseam_garment::{ARCLEN_ACCURACY_MM, Piece};
 use unseam_mesh::{HarmonicSolver, MeshOptions, triangulate_polygon};
 use unseam_param::PieceParam;
 
+/// How far from a sharp tip its degenerate side is cut, mm: small enough that the print's error
+/// along the seam there (the cut fraction of a tile) stays far below 0.01 mm.
+pub const TIP_CUT_MM: f64 = 0.005;
+
 /// Samples of every edge (first to last point, in the edge's direction), sharing vertex ids.
 struct EdgeSamples {
     /// Vertex ids along each edge.
@@ -57,6 +61,7 @@ pub fn map_piece(
     layout: &PieceLayout,
     tiles: &[u32],
     steps: &[usize],
+    seam_segments: &[bool],
     opts: &MeshOptions,
 ) -> Result<PieceParam, String> {
     let arr: &Arrangement = &layout.arrangement;
@@ -90,14 +95,14 @@ pub fn map_piece(
     let mut triangles = Vec::new();
     let mut uv = Vec::new();
     for patch in &layout.patches {
-        let w = tiles[patch.sides[0][0] / 2] as f64;
-        let h = tiles[patch.sides[1][0] / 2] as f64;
+        let w = tiles[patch.sizing_edge(0) / 2] as f64;
+        let h = tiles[patch.sizing_edge(1) / 2] as f64;
         let corners =
             [Point::new(0.0, 0.0), Point::new(w, 0.0), Point::new(w, h), Point::new(0.0, h)];
         let mut ring: Vec<u32> = Vec::new();
         let mut ring_uv: Vec<Point> = Vec::new();
         for (k, side) in patch.sides.iter().enumerate() {
-            let hedge = side[0];
+            let Some(&hedge) = side.first() else { continue };
             let mut ids = samples.ids[hedge / 2].clone();
             if hedge % 2 == 1 {
                 ids.reverse();
@@ -106,6 +111,45 @@ pub fn map_piece(
             for (j, &id) in ids[..n].iter().enumerate() {
                 ring.push(id);
                 ring_uv.push(corners[k].lerp(corners[(k + 1) % 4], j as f64 / n as f64));
+            }
+        }
+        // A degenerate side (a sharp tip counted as two corners) at vertex V: V keeps the end of
+        // one of its two sides (a seam side if there is one, so the seam is exact to its end) and
+        // a point TIP_CUT_MM along the other side starts that one; the short ring edge between
+        // them spans the rectangle's side (a sliver of the tip, ~TIP_CUT_MM², is left out).
+        for (k, tip) in patch.degenerate_at.iter().enumerate() {
+            let Some(v) = *tip else { continue };
+            let Some(r) = ring.iter().position(|&i| i as usize == v) else { continue };
+            let m = ring.len();
+            let on_seam = |side: usize| {
+                patch.sides[side].first().is_some_and(|&h| match arr.edges[h / 2].kind {
+                    EdgeKind::Boundary { segment } => {
+                        seam_segments.get(segment).copied().unwrap_or(false)
+                    }
+                    EdgeKind::Line { .. } => false,
+                })
+            };
+            let (before, after) = ((k + 3) % 4, (k + 1) % 4);
+            // Keep V on side `before` (uv = corner k) and cut side `after`, or the other way.
+            let keep_before = on_seam(before) || !on_seam(after);
+            let at = vertices[v];
+            let (other, corner_v, corner_cut) = if keep_before {
+                ((r + 1) % m, corners[k], corners[after])
+            } else {
+                ((r + m - 1) % m, corners[after], corners[k])
+            };
+            let q = vertices[ring[other] as usize];
+            let t = (TIP_CUT_MM / (q - at).hypot().max(TIP_CUT_MM)).min(0.5);
+            let cut_uv = corner_cut.lerp(ring_uv[other], t);
+            let id = vertices.len() as u32;
+            vertices.push(at.lerp(q, t));
+            ring_uv[r] = corner_v;
+            if keep_before {
+                ring.insert(r + 1, id);
+                ring_uv.insert(r + 1, cut_uv);
+            } else {
+                ring.insert(r, id);
+                ring_uv.insert(r, cut_uv);
             }
         }
         let polygon: Vec<Point> = ring.iter().map(|&i| vertices[i as usize]).collect();
