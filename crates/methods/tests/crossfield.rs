@@ -161,13 +161,14 @@ fn collapsing_slivers_raises_the_smallest_quad() {
 }
 
 /// The table: per garment and piece the singularity / patch / quad counts, and the
-/// distortion of crossfield beside shape and naive (p4, 60 mm).
+/// distortion of crossfield beside shape and naive (p4g, 60 mm: the right-to-wrong collar seams of
+/// shirt_lapel need a reflection).
 #[test]
 #[ignore = "prints the must-show table; run with --ignored --nocapture"]
 fn must_show_table() {
     println!("| garment | piece | singularities | separatrices | continued | patches | quads |");
     println!("|---|---|---|---|---|---|---|");
-    let grp = Group::new(GroupName::P4);
+    let grp = Group::new(GroupName::P4g);
     let mut rows = Vec::new();
     for name in ["tshirt", "pants", "skirt_8_panels", "circle_skirt", "shirt_lapel"] {
         let g = garment(name);
