@@ -9,6 +9,10 @@ use std::process::ExitCode;
 use unseam_metrics::{Report, RunInfo, evaluate, metrics_table, report_files};
 use unseam_wallpaper::Tile;
 
+/// Largest share of the garment's area whose print may be smeared along a line (degenerate
+/// triangles, e.g. crossfield's collapsed slivers) before `check` fails.
+pub const MAX_SMEARED_AREA: f64 = 0.05;
+
 /// Arguments of `unseam check`.
 #[derive(clap::Args)]
 pub struct Args {
@@ -67,20 +71,18 @@ pub fn run(args: Args) -> Result<ExitCode> {
             metrics.problems.len()
         );
     }
-    let mut over: Vec<&str> =
-        metrics.seams_over(args.max_seam_mm).map(|s| s.name.as_str()).collect();
+    let over: Vec<&str> = metrics.seams_over(args.max_seam_mm).map(|s| s.name.as_str()).collect();
     // A cut inside a piece (a patch or tile boundary) is held to the same limit as a seam.
-    over.extend(
-        metrics
-            .pieces
-            .iter()
-            .filter(|p| p.cut_c0_max_mm.is_nan() || p.cut_c0_max_mm > args.max_seam_mm)
-            .map(|p| p.name.as_str()),
-    );
-    if over.is_empty() {
-        println!("ok: every seam within {} mm", args.max_seam_mm);
-        Ok(ExitCode::SUCCESS)
-    } else {
+    let cut: Vec<&str> = metrics
+        .pieces
+        .iter()
+        .filter(|p| p.cut_c0_max_mm.is_nan() || p.cut_c0_max_mm > args.max_seam_mm)
+        .map(|p| p.name.as_str())
+        .collect();
+    let smeared = metrics.overall.degenerate_area_fraction;
+    let mut failed = false;
+    if !over.is_empty() {
+        failed = true;
         println!(
             "FAIL: {} of {} seams exceed {} mm or fold the print back (worst {:.3} mm): {}",
             over.len(),
@@ -89,6 +91,30 @@ pub fn run(args: Args) -> Result<ExitCode> {
             metrics.overall.c0_max_mm,
             over.join(", ")
         );
+    }
+    if !cut.is_empty() {
+        failed = true;
+        println!(
+            "FAIL: the print breaks by more than {} mm inside {} piece(s) (worst {:.3} mm): {}",
+            args.max_seam_mm,
+            cut.len(),
+            metrics.overall.cut_c0_max_mm,
+            cut.join(", ")
+        );
+    }
+    if smeared > MAX_SMEARED_AREA {
+        failed = true;
+        println!(
+            "FAIL: the print is smeared along a line on {:.1} % of the garment's area (limit {:.0} %): \
+             the tile is too large for the pieces; use a smaller --tile-mm",
+            100.0 * smeared,
+            100.0 * MAX_SMEARED_AREA
+        );
+    }
+    if failed {
         Ok(ExitCode::from(1))
+    } else {
+        println!("ok: every seam within {} mm", args.max_seam_mm);
+        Ok(ExitCode::SUCCESS)
     }
 }

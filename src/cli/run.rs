@@ -20,7 +20,7 @@ pub struct Args {
     /// Printed length of the tile's first lattice vector, mm [default: 60].
     #[arg(long, allow_negative_numbers = true)]
     pub tile_mm: Option<f64>,
-    /// Method: auto, naive, sixfold, shape [default: auto = best for the group].
+    /// Method: auto, naive, sixfold, shape, crossfield [default: auto = best for the group].
     #[arg(long)]
     pub method: Option<String>,
     /// Print resolution [default: 150].
@@ -51,6 +51,9 @@ pub struct Args {
     /// No progress bars.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Then sew the pieces in 3D (as `unseam drape OUTDIR`, default settings).
+    #[arg(long)]
+    pub drape: bool,
 }
 
 /// Arguments of `unseam demo`.
@@ -125,6 +128,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let job = job_from(&args)?;
     let summary = pipeline::run(&job, args.job.as_deref(), &args.out, args.quiet)?;
     print_summary(&summary);
+    if args.drape {
+        super::drape::drape_into(&summary.out_dir, &Default::default(), args.quiet, false)?;
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -16,9 +16,12 @@ use unseam_metrics::{Metrics, evaluate};
 use unseam_wallpaper::{Group, GroupName};
 
 fn garment(name: &str) -> Garment {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../tests/data/garmentcode")
-        .join(format!("{name}.json"));
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    // GarmentCode garments by name; the hand-written examples as `examples/<name>`.
+    let path = match name.strip_prefix("examples/") {
+        Some(e) => root.join("examples").join(format!("{e}.unseam.json")),
+        None => root.join("tests/data/garmentcode").join(format!("{name}.json")),
+    };
     match load_garment(&path) {
         Ok(l) => l.garment,
         Err(e) => panic!("{}: {e}", path.display()),
@@ -90,6 +93,40 @@ fn skirts_are_continuous_under_p4_p4m_p4g() {
         for group in GROUPS {
             assert_continuous(name, group);
         }
+    }
+}
+
+/// The hand-written examples: a tube (one piece sewn to itself), a dart, and a sleeve whose
+/// underarm seam joins the sleeve to itself (a streamline end 1.2 mm from a joint used to leave
+/// that seam unpaired).
+#[test]
+fn hand_written_examples_are_continuous() {
+    for name in ["examples/tube", "examples/dart", "examples/sleeve"] {
+        let m = assert_continuous(name, GroupName::P4);
+        assert!(
+            m.overall.degenerate_area_fraction < 0.03,
+            "{name}: {}",
+            m.overall.degenerate_area_fraction
+        );
+    }
+}
+
+/// A tile larger than the pieces: collapsing may smear at most 3 % of any piece.
+#[test]
+fn a_huge_tile_smears_little() {
+    let g = garment("tshirt");
+    let grp = Group::new(GroupName::P4);
+    let r = crossfield(&g, &grp, 300.0, &CrossfieldOptions::default()).expect("layout");
+    let m = evaluate(&g, &r.parameterization, &grp);
+    assert!(m.overall.c0_max_mm <= 0.01, "{}", m.overall.c0_max_mm);
+    for p in &m.pieces {
+        assert!(
+            p.degenerate_area_mm2 <= 0.0301 * p.piece_area_mm2,
+            "{}: {} of {}",
+            p.name,
+            p.degenerate_area_mm2,
+            p.piece_area_mm2
+        );
     }
 }
 

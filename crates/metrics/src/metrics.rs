@@ -68,6 +68,9 @@ pub struct PieceMetrics {
     pub flipped: usize,
     /// Triangles whose pattern points are collinear.
     pub degenerate: usize,
+    /// Their area, mm² (where the print is smeared along a line).
+    #[serde(default)]
+    pub degenerate_area_mm2: f64,
     /// Majority orientation: 1 preserved, −1 mirrored.
     pub orientation: i8,
     /// Mesh area, mm².
@@ -108,6 +111,10 @@ pub struct OverallMetrics {
     pub flipped: usize,
     /// Degenerate triangles, all pieces.
     pub degenerate: usize,
+    /// Their area / the total exact piece area (the share of the garment whose print is smeared
+    /// along a line).
+    #[serde(default)]
+    pub degenerate_area_fraction: f64,
     /// Total mesh area / total exact piece area.
     pub coverage: f64,
     /// Largest boundary fidelity distance (either direction), mm.
@@ -192,6 +199,7 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
                 conformal: None,
                 flipped: 0,
                 degenerate: 0,
+                degenerate_area_fraction: 0.0,
                 coverage: 0.0,
                 boundary_max_mm: 0.0,
                 cut_c0_max_mm: 0.0,
@@ -258,6 +266,11 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
         let Some((pp, boundary)) = side else { continue };
         let tris = triangle_distortion(pp, tile_mm);
         let (flipped, degenerate, orientation) = count_flips(&tris);
+        let degenerate_area_mm2: f64 = tris
+            .iter()
+            .filter(|t| t.orientation == unseam_geom::Orientation::On)
+            .map(|t| t.area_mm2)
+            .sum();
         let scale: Vec<(f64, f64)> = tris.iter().map(|t| (t.scale, t.area_mm2)).collect();
         let conf: Vec<(f64, f64)> = tris.iter().map(|t| (t.conformal, t.area_mm2)).collect();
         let mesh_area_mm2 = pp.mesh_area();
@@ -271,6 +284,7 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
             conformal: Distribution::weighted(&conf),
             flipped,
             degenerate,
+            degenerate_area_mm2,
             orientation,
             mesh_area_mm2,
             piece_area_mm2,
@@ -295,6 +309,11 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
         conformal: Distribution::weighted(&conf_all),
         flipped: pieces.iter().map(|p| p.flipped).sum(),
         degenerate: pieces.iter().map(|p| p.degenerate).sum(),
+        degenerate_area_fraction: if piece_area > 0.0 {
+            pieces.iter().map(|p| p.degenerate_area_mm2).sum::<f64>() / piece_area
+        } else {
+            0.0
+        },
         coverage: if piece_area > 0.0 {
             pieces.iter().map(|p| p.mesh_area_mm2).sum::<f64>() / piece_area
         } else {

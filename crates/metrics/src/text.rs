@@ -135,6 +135,14 @@ pub fn metrics_summary(m: &Metrics) -> String {
          print: scale median {scale}, conformal p95 {conf}; {} flipped triangles; coverage {:.4}\n",
         o.c0_max_mm, o.c0_mean_mm, o.c1_mean, o.flipped, o.coverage
     );
+    if o.degenerate > 0 {
+        let _ = writeln!(
+            s,
+            "smeared: {} triangles map onto a line of the print ({:.2} % of the garment's area)",
+            o.degenerate,
+            100.0 * o.degenerate_area_fraction
+        );
+    }
     let cuts: usize = m.pieces.iter().map(|p| p.cut_edges).sum();
     if cuts > 0 {
         let _ = writeln!(

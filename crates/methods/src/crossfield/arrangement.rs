@@ -180,7 +180,7 @@ pub fn build_arrangement(
     let mut interior_vertex: BTreeMap<(u64, u64), usize> = BTreeMap::new();
     let mut end_vertex = |arr: &mut Arrangement, p: Point, b: Option<BoundaryNode>| -> usize {
         if let Some(n) = b {
-            return boundary_vertex[&key(n.segment, n.s)];
+            return node_index(&nodes, n);
         }
         *interior_vertex.entry((p.x.to_bits(), p.y.to_bits())).or_insert_with(|| {
             arr.vertices.push(Vertex { point: p, on_boundary: None });
@@ -238,6 +238,17 @@ pub fn build_arrangement(
     arr
 }
 
+/// Index of the boundary node (= its vertex id) equal to `n` up to the merge tolerance, else the
+/// nearest node on the same segment (the list always holds every line end, merged).
+fn node_index(nodes: &[BoundaryNode], n: BoundaryNode) -> usize {
+    nodes
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.segment == n.segment)
+        .min_by(|a, b| (a.1.s - n.s).abs().total_cmp(&(b.1.s - n.s).abs()))
+        .map_or(0, |(i, _)| i)
+}
+
 fn key(segment: usize, s: f64) -> (usize, u64) {
     (segment, s.to_bits())
 }
@@ -267,7 +278,10 @@ fn line_crossings(lines: &[LineInput]) -> Vec<Crossing> {
         hi = Point::new(hi.x.max(p.x).max(q.x), hi.y.max(p.y).max(q.y));
         total += (q - p).hypot();
     }
-    let cell = (4.0 * total / segs.len() as f64).max(1e-6);
+    // Cells about four segments long, but never more cells than ~4 per segment (memory).
+    let area = ((hi.x - lo.x) * (hi.y - lo.y)).max(0.0);
+    let cell =
+        (4.0 * total / segs.len() as f64).max((area / (4.0 * segs.len() as f64)).sqrt()).max(1e-6);
     let nx = (((hi.x - lo.x) / cell).ceil() as usize).clamp(1, 4096);
     let ny = (((hi.y - lo.y) / cell).ceil() as usize).clamp(1, 4096);
     let mut grid: Vec<Vec<usize>> = vec![Vec::new(); nx * ny];

@@ -13,7 +13,7 @@
 //! Invariant on success: on every seam, the two sides' interior endpoints correspond one to one
 //! with equal normalised arclength (up to 1e-12).
 
-use super::piece_field::{PieceCrossField, StreamEnd, Streamline};
+use super::piece_field::{StreamEnd, Streamline};
 use kurbo::{Point, Vec2};
 use unseam_garment::{ARCLEN_ACCURACY_MM, Garment, Seam, SegmentRef};
 
@@ -39,8 +39,16 @@ pub struct Line {
     pub origin: LineOrigin,
 }
 
-/// Endpoints closer to a segment end than this (in normalised arclength) are snapped onto it.
-pub const END_SNAP_S: f64 = 1e-6;
+/// Streamline ends closer to a segment's end than this (mm along the segment) are moved onto that
+/// end, which is a vertex of the layout anyway: a line landing a hair's breadth from a joint
+/// would only cut a sliver, and its partner across the seam could land on the other side of the
+/// joint.
+pub const END_SNAP_MM: f64 = 2.0;
+
+/// [`END_SNAP_MM`] in normalised arclength on a segment of length `len` mm (at most a quarter).
+pub fn end_snap_s(len: f64) -> f64 {
+    if len > 0.0 { (END_SNAP_MM / len).min(0.25) } else { 0.25 }
+}
 
 /// A tracer: (piece, start point, start end, direction) → streamline.
 pub type Tracer<'a> = dyn Fn(usize, Point, StreamEnd, Vec2) -> Option<Streamline> + 'a;
@@ -66,7 +74,8 @@ struct Endpoint {
     s: f64,
 }
 
-fn endpoints_on(lines: &[Line], r: SegmentRef) -> Vec<Endpoint> {
+fn endpoints_on(g: &Garment, lines: &[Line], r: SegmentRef) -> Vec<Endpoint> {
+    let tol = end_snap_s(g.segment(r).length());
     let mut out = Vec::new();
     for (i, l) in lines.iter().enumerate() {
         if l.piece != r.piece {
@@ -74,7 +83,7 @@ fn endpoints_on(lines: &[Line], r: SegmentRef) -> Vec<Endpoint> {
         }
         for (at_end, e) in [(false, l.stream.start), (true, l.stream.end)] {
             if let StreamEnd::Boundary { segment, s } = e {
-                if segment == r.segment && s > END_SNAP_S && s < 1.0 - END_SNAP_S {
+                if segment == r.segment && s > tol && s < 1.0 - tol {
                     out.push(Endpoint { line: i, at_end, s });
                 }
             }
@@ -127,13 +136,11 @@ fn snap(g: &Garment, line: &mut Line, at_end: bool, segment: usize, s: f64) -> f
 /// Pair and snap endpoints on every seam, continuing unpaired ones into the other piece.
 pub fn align_across_seams(
     g: &Garment,
-    fields: &[PieceCrossField],
     lines: &mut Vec<Line>,
     trace: &Tracer,
     snap_mm: f64,
     max_rounds: usize,
 ) -> AlignmentReport {
-    let _ = fields;
     let mut report = AlignmentReport::default();
     for _round in 0..max_rounds {
         let mut added = false;
@@ -143,7 +150,7 @@ pub fn align_across_seams(
         if !added {
             report.unmatched.clear();
             for seam in &g.seams {
-                let (ea, eb) = (endpoints_on(lines, seam.a), endpoints_on(lines, seam.b));
+                let (ea, eb) = (endpoints_on(g, lines, seam.a), endpoints_on(g, lines, seam.b));
                 if !paired_exactly(seam, &ea, &eb) {
                     report.unmatched.push(format!(
                         "{}~{}",
@@ -156,7 +163,7 @@ pub fn align_across_seams(
         }
     }
     for seam in &g.seams {
-        let (ea, eb) = (endpoints_on(lines, seam.a), endpoints_on(lines, seam.b));
+        let (ea, eb) = (endpoints_on(g, lines, seam.a), endpoints_on(g, lines, seam.b));
         if !paired_exactly(seam, &ea, &eb) {
             report.unmatched.push(format!("{}~{}", g.segment_name(seam.a), g.segment_name(seam.b)));
         }
@@ -185,8 +192,8 @@ fn align_seam(
     report: &mut AlignmentReport,
 ) -> bool {
     let len_a = g.segment(seam.a).length().max(1e-9);
-    let ea = endpoints_on(lines, seam.a);
-    let eb = endpoints_on(lines, seam.b);
+    let ea = endpoints_on(g, lines, seam.a);
+    let eb = endpoints_on(g, lines, seam.b);
     // Candidate pairs by distance in a's normalised arclength, closest first.
     let mut cands: Vec<(f64, usize, usize)> = Vec::new();
     for (i, a) in ea.iter().enumerate() {

@@ -44,6 +44,21 @@ pub struct Sizes {
     pub collapsed: usize,
 }
 
+/// Largest fraction of a piece's area that collapsed patches may cover (their print is smeared
+/// along a grid line).
+pub const MAX_COLLAPSED_AREA: f64 = 0.03;
+
+/// Area of a face (a cycle of half-edges), mm².
+fn face_area(arr: &Arrangement, face: &[usize]) -> f64 {
+    let mut twice = 0.0;
+    for &h in face {
+        for w in arr.half_edge_points(h).windows(2) {
+            twice += w[0].to_vec2().cross(w[1].to_vec2());
+        }
+    }
+    0.5 * twice
+}
+
 struct UnionFind(Vec<usize>);
 
 impl UnionFind {
@@ -102,17 +117,16 @@ pub fn line_groups(
         for p in &l.patches {
             for (a, b) in [(0, 2), (1, 3)] {
                 let (sa, sb) = (&p.sides[a], &p.sides[b]);
-                // A degenerate side takes its opposite side's count: nothing to join.
-                if sa.is_empty() || sb.is_empty() {
-                    continue;
-                }
-                if sa.len() != 1 || sb.len() != 1 {
+                if sa.len() > 1 || sb.len() > 1 {
                     return Err(format!(
                         "piece '{}': patch {} has a side made of several edges (a T-junction)",
                         g.pieces[pi].name, p.face
                     ));
                 }
-                uf.union(offset[pi] + sa[0] / 2, offset[pi] + sb[0] / 2);
+                // A degenerate (empty) side takes its opposite side's count: nothing to join.
+                if let (Some(ea), Some(eb)) = (sa.first(), sb.first()) {
+                    uf.union(offset[pi] + ea / 2, offset[pi] + eb / 2);
+                }
             }
         }
     }
@@ -168,34 +182,60 @@ pub fn line_groups(
         })
         .collect();
     let mut size: Vec<u32> = agg.iter().map(|a| ((a / tile_mm).round() as u32).max(1)).collect();
-    // Beyond the thesis (ch. 7: "a quad cannot exceed the shortest patch edge"): a group shorter
-    // than half a tile takes zero tiles, shortest first, unless that would leave a patch with
-    // both sizes zero. Its patches collapse onto a grid line (a sliver between two nearly
-    // parallel lines no longer forces a row of squashed tiles on everything in its group).
-    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    // Beyond the thesis (ch. 7: "a quad cannot exceed the shortest patch edge"): a short group
+    // (mean under half a tile, no edge over a tile) takes zero tiles, shortest first, unless that
+    // would leave a patch with both sizes zero or smear more than MAX_COLLAPSED_AREA of any
+    // piece. Its patches collapse onto a grid line: a sliver between two nearly parallel lines
+    // no longer forces a row of squashed tiles on everything in its group.
+    struct PatchUse {
+        w: usize,
+        h: usize,
+        piece: usize,
+        area: f64,
+    }
+    let mut uses: Vec<PatchUse> = Vec::new();
+    let mut piece_area = vec![0.0f64; layouts.len()];
     for (pi, l) in layouts.iter().enumerate() {
         for p in &l.patches {
-            pairs.push((group[pi][p.sizing_edge(0) / 2], group[pi][p.sizing_edge(1) / 2]));
+            let area = face_area(&l.arrangement, &l.arrangement.faces[p.face]);
+            piece_area[pi] += area;
+            uses.push(PatchUse {
+                w: group[pi][p.sizing_edge(0) / 2],
+                h: group[pi][p.sizing_edge(1) / 2],
+                piece: pi,
+                area,
+            });
         }
     }
     let thesis = size.clone();
     if collapse {
+        let longest: Vec<f64> =
+            lengths.iter().map(|ls| ls.iter().copied().fold(0.0, f64::max)).collect();
         let mut candidates: Vec<usize> =
-            (0..agg.len()).filter(|&i| agg[i] < 0.5 * tile_mm).collect();
+            (0..agg.len()).filter(|&i| agg[i] < 0.5 * tile_mm && longest[i] < tile_mm).collect();
         candidates.sort_by(|&a, &b| agg[a].total_cmp(&agg[b]).then(a.cmp(&b)));
+        let mut collapsed_area = vec![0.0f64; layouts.len()];
         for c in candidates {
-            let allowed = pairs.iter().all(|&(w, h)| {
-                let other = if w == c {
-                    h
-                } else if h == c {
-                    w
+            let mut extra = vec![0.0f64; layouts.len()];
+            let allowed = uses.iter().all(|u| {
+                let other = if u.w == c {
+                    u.h
+                } else if u.h == c {
+                    u.w
                 } else {
                     return true;
                 };
+                extra[u.piece] += u.area;
                 other != c && size[other] > 0
+            }) && (0..layouts.len()).all(|pi| {
+                extra[pi] == 0.0
+                    || collapsed_area[pi] + extra[pi] <= MAX_COLLAPSED_AREA * piece_area[pi]
             });
             if allowed {
                 size[c] = 0;
+                for pi in 0..layouts.len() {
+                    collapsed_area[pi] += extra[pi];
+                }
             }
         }
     }

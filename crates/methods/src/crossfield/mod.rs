@@ -65,12 +65,22 @@ pub enum LayoutError {
     /// The print's group has no square cell with 4-fold corners.
     #[error(
         "the crossfield method needs a p4, p4m or p4g print (a square tile whose corners are \
-         4-fold centres); {0} has none — use --method shape or sixfold"
+         4-fold centres); {group} has none — {hint}",
+        group = .0,
+        hint = other_method(*.0)
     )]
     Group(GroupName),
     /// The patch layout could not be completed.
     #[error("crossfield layout: {0}")]
     Layout(String),
+}
+
+/// What to use instead for a group crossfield cannot take.
+fn other_method(g: GroupName) -> &'static str {
+    match g {
+        GroupName::P6 | GroupName::P6m => "use --method sixfold",
+        _ => "use --method naive, or a p4/p4m/p4g print",
+    }
 }
 
 /// Per-piece counts for the report.
@@ -144,8 +154,7 @@ pub fn crossfield(
     let tracer = |piece: usize, p: kurbo::Point, start: StreamEnd, dir: kurbo::Vec2| {
         separatrix::trace_streamline(g, piece, &fields[piece], p, start, dir)
     };
-    let alignment =
-        align_across_seams(g, &fields, &mut lines, &tracer, opts.snap_mm, opts.max_rounds);
+    let alignment = align_across_seams(g, &mut lines, &tracer, opts.snap_mm, opts.max_rounds);
     timings.push(("alignment", t0.elapsed().as_secs_f64()));
     let t0 = Instant::now();
     let mut layouts = Vec::with_capacity(g.pieces.len());
@@ -327,9 +336,10 @@ fn piece_arrangement(
     let node = |e: StreamEnd| -> Option<BoundaryNode> {
         match e {
             StreamEnd::Boundary { segment, s } => {
-                if s >= 1.0 - continuation::END_SNAP_S {
+                let tol = continuation::end_snap_s(piece.boundary[segment].length());
+                if s >= 1.0 - tol {
                     Some(BoundaryNode { segment: (segment + 1) % n, s: 0.0 })
-                } else if s <= continuation::END_SNAP_S {
+                } else if s <= tol {
                     Some(BoundaryNode { segment, s: 0.0 })
                 } else {
                     Some(BoundaryNode { segment, s })
