@@ -1,6 +1,7 @@
 //! The subcommands, one file each.
 
 pub mod check;
+pub mod drape;
 pub mod import;
 pub mod inspect;
 pub mod mesh;
@@ -30,6 +31,8 @@ pub enum Command {
     Demo(run::DemoArgs),
     /// Recompute every quality metric of a run folder from its files.
     Check(check::Args),
+    /// Sew a finished run's pieces in 3D on a body proxy: garment3d.glb, drape.png, drape.html.
+    Drape(drape::Args),
 }
 
 /// Run one subcommand.
@@ -43,5 +46,6 @@ pub fn run(command: Command) -> Result<ExitCode> {
         Command::Run(a) => run::run(a),
         Command::Demo(a) => run::demo(a),
         Command::Check(a) => check::run(a),
+        Command::Drape(a) => drape::run(a),
     }
 }

@@ -1,5 +1,6 @@
 //! Integration tests of the `unseam` command line, in one test binary (one module per area).
 
+mod drape;
 mod garment;
 mod mesh;
 mod metrics;

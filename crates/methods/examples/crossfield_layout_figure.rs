@@ -153,8 +153,7 @@ fn draw_cuts(pix: &mut Pixmap, pp: &PieceParam, to_px: &dyn Fn(Point) -> Point) 
             i += 1;
         }
     }
-    let mut paint = Paint::default();
-    paint.anti_alias = true;
+    let mut paint = Paint { anti_alias: true, ..Paint::default() };
     for (path, rgb, width) in [(pb, [200u8, 30, 30], 3.0f32), (boundary, [20, 20, 20], 2.0)] {
         if let Some(path) = path.finish() {
             paint.set_color_rgba8(rgb[0], rgb[1], rgb[2], 255);

@@ -370,7 +370,7 @@ mod tests {
         };
         let fig = MeshFigure { pieces: vec![piece("front"), piece("back")] };
         let svg = mesh_svg(&fig);
-        assert_eq!(svg.matches(">A</text>").count(), 2);
+        assert_eq!(svg.matches(">S1</text>").count(), 2);
         let png = match mesh_png(&fig, 2.0) {
             Ok(p) => p,
             Err(e) => panic!("{e}"),

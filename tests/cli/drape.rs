@@ -1,0 +1,197 @@
+//! `unseam drape` (issue 9): the shared GarmentCode tshirt, pants and skirt_8_panels sewn and
+//! settled on the body proxy — every seam closed to ≤ 1 mm (3D distance of every seam vertex
+//! pair), no inverted triangle (signed area ratio ≤ 0, see `crates/drape/src/measure.rs`), the
+//! numbers and wall time in `drape.json`, a 3D textured glb, three renders, the viewer page.
+//! Each garment at the default 15 mm drape mesh takes 5–15 s in release on the 2-core machine.
+
+use crate::util::{data, root, stderr, stdout, temp_dir, unseam};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+/// A fast run of `garment` (naive method, 25 dpi, no marks) into a fresh folder.
+fn run_folder(garment: &Path, name: &str) -> PathBuf {
+    let dir = temp_dir(&format!("drape-{name}"));
+    let o = unseam([
+        "run".as_ref(),
+        garment.as_os_str(),
+        "--pattern".as_ref(),
+        "builtin:p4g".as_ref(),
+        "--method".as_ref(),
+        "naive".as_ref(),
+        "--dpi".as_ref(),
+        "25".as_ref(),
+        "--marks".as_ref(),
+        "none".as_ref(),
+        "-q".as_ref(),
+        "-o".as_ref(),
+        dir.as_os_str(),
+    ]);
+    assert!(o.status.success(), "run {name}: {}", stderr(&o));
+    dir
+}
+
+fn report(dir: &Path) -> Value {
+    let text = std::fs::read_to_string(dir.join("drape.json"))
+        .unwrap_or_else(|e| panic!("{}/drape.json: {e}", dir.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("drape.json: {e}"))
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key].as_f64().unwrap_or_else(|| panic!("drape.json has no number {key}: {v}"))
+}
+
+/// Drape a GarmentCode garment and check the acceptance numbers and the files.
+fn drape_garment(name: &str) -> Value {
+    let dir = run_folder(&data(&format!("garmentcode/{name}.json")), name);
+    let o = unseam(["drape".as_ref(), dir.as_os_str(), "-q".as_ref()]);
+    assert!(o.status.success(), "drape {name}: {}", stderr(&o));
+    assert!(stdout(&o).contains("seam gap max"), "{}", stdout(&o));
+    let r = report(&dir);
+    let gap = num(&r, "seam_gap_max_mm");
+    let inverted = num(&r, "inverted_triangles");
+    let stretch = num(&r, "stretch_p95");
+    let wall = num(&r["wall_time_s"], "total");
+    eprintln!(
+        "{name}: seam gap max {gap:.4} mm, inverted {inverted}, stretch p95 {:.2} %, {} \
+         triangles, {} iterations, {wall:.2} s",
+        100.0 * stretch,
+        r["triangles"],
+        r["iterations"]
+    );
+    assert_eq!(r["arrangement"], "garmentcode");
+    assert!(gap <= 1.0, "{name}: a seam is {gap} mm open (worst {})", r["seam_gap_worst"]);
+    assert_eq!(inverted, 0.0, "{name}: {inverted} inverted triangles");
+    assert!(stretch < 0.12, "{name}: stretch p95 {stretch}");
+    assert!(num(&r, "triangles") > 1000.0 && num(&r, "iterations") > 1000.0);
+    assert!(wall > 0.0 && num(&r["wall_time_s"], "simulation") > 0.0);
+
+    // The glb: one textured node per piece plus the body, really 3D, the pieces hanging where
+    // a body wears them (above the floor, around the vertical axis).
+    let (doc, buffers, images) = gltf::import(dir.join("garment3d.glb"))
+        .unwrap_or_else(|e| panic!("{name}: garment3d.glb does not load: {e}"));
+    let pieces = num(&r, "pieces") as usize;
+    assert_eq!(doc.nodes().count(), pieces + 1);
+    assert_eq!(images.len(), pieces);
+    let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
+    for mesh in doc.meshes().filter(|m| m.name() != Some("body_proxy")) {
+        for prim in mesh.primitives() {
+            let reader = prim.reader(|b| Some(&buffers[b.index()]));
+            assert!(reader.read_tex_coords(0).is_some(), "{name}: a piece without uv");
+            for p in reader.read_positions().into_iter().flatten() {
+                for c in 0..3 {
+                    lo[c] = lo[c].min(p[c]);
+                    hi[c] = hi[c].max(p[c]);
+                }
+            }
+        }
+    }
+    assert!(hi[2] - lo[2] > 0.15 && hi[0] - lo[0] > 0.25, "{name}: not wrapped: {lo:?} {hi:?}");
+    assert!(lo[1] >= 0.0 && hi[1] < 1.6, "{name}: off the body: {lo:?} {hi:?}");
+    // Still worn: the top stays at the waist or above (a waistband that slid over the hips, or a
+    // shirt off the shoulders, would be below 0.9 m).
+    assert!(hi[1] > 0.9, "{name}: fell off the body: top at {} m", hi[1]);
+
+    // drape.png: three views side by side, with the print in them.
+    let png = image::open(dir.join("drape.png")).unwrap_or_else(|e| panic!("drape.png: {e}"));
+    assert_eq!((png.width(), png.height()), (3 * 480, 640));
+    let html = std::fs::read_to_string(dir.join("drape.html")).unwrap_or_default();
+    assert!(html.contains("<html") || html.contains("<!DOCTYPE"), "{name}: drape.html");
+    r
+}
+
+#[test]
+fn drape_tshirt_sews_every_seam() {
+    drape_garment("tshirt");
+}
+
+#[test]
+fn drape_pants_sews_every_seam() {
+    drape_garment("pants");
+}
+
+#[test]
+fn drape_skirt_8_panels_sews_every_seam() {
+    drape_garment("skirt_8_panels");
+}
+
+/// A native garment without placements is arranged on the cylinder, and the same folder draped
+/// twice gives byte-identical glb and png; `unseam run --drape` does the same as `unseam drape`.
+#[test]
+fn drape_is_deterministic_and_run_drape_matches() {
+    let tube = root().join("examples/tube.unseam.json");
+    let dir = run_folder(&tube, "tube");
+    let args = ["drape".as_ref(), dir.as_os_str(), "-q".as_ref(), "--drape-spacing-mm".as_ref()];
+    let o = unseam(args.iter().copied().chain(["30".as_ref()]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(report(&dir)["arrangement"], "cylinder");
+    let glb = std::fs::read(dir.join("garment3d.glb")).unwrap_or_default();
+    let png = std::fs::read(dir.join("drape.png")).unwrap_or_default();
+    assert!(glb.len() > 1000 && png.len() > 1000);
+    let o = unseam(args.iter().copied().chain(["30".as_ref()]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::read(dir.join("garment3d.glb")).unwrap_or_default() == glb, "glb differs");
+    assert!(std::fs::read(dir.join("drape.png")).unwrap_or_default() == png, "png differs");
+
+    let again = temp_dir("drape-tube-run");
+    let o = unseam([
+        "run".as_ref(),
+        tube.as_os_str(),
+        "--pattern".as_ref(),
+        "builtin:p4g".as_ref(),
+        "--method".as_ref(),
+        "naive".as_ref(),
+        "--dpi".as_ref(),
+        "25".as_ref(),
+        "--marks".as_ref(),
+        "none".as_ref(),
+        "-q".as_ref(),
+        "--drape".as_ref(),
+        "-o".as_ref(),
+        again.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = unseam(["drape".as_ref(), dir.as_os_str(), "-q".as_ref()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::read(again.join("garment3d.glb")).unwrap_or_default()
+            == std::fs::read(dir.join("garment3d.glb")).unwrap_or_default(),
+        "run --drape and drape differ"
+    );
+}
+
+#[test]
+fn drape_of_a_folder_that_is_not_a_run_says_so() {
+    let dir = temp_dir("drape-empty");
+    let o = unseam(["drape".as_ref(), dir.as_os_str()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("garment.unseam.json") && e.contains("unseam run"), "{e}");
+    let o =
+        unseam(["drape".as_ref(), dir.as_os_str(), "--drape-spacing-mm".as_ref(), "0".as_ref()]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+/// The 12 mm drape mesh (32 substeps per frame): seams still close; deep folds may turn a few
+/// triangles over (see the limitations in docs/drape.md). About 60 s:
+/// `cargo test --release --test cli drape -- --ignored`.
+#[test]
+#[ignore = "heavier (12 mm meshes, ~60 s); run with --ignored"]
+fn drape_at_12_mm_closes_every_seam() {
+    for name in ["tshirt", "pants", "skirt_8_panels"] {
+        let dir = run_folder(&data(&format!("garmentcode/{name}.json")), &format!("{name}-12"));
+        let o = unseam([
+            "drape".as_ref(),
+            dir.as_os_str(),
+            "-q".as_ref(),
+            "--drape-spacing-mm".as_ref(),
+            "12".as_ref(),
+        ]);
+        assert!(o.status.success(), "drape {name}: {}", stderr(&o));
+        let r = report(&dir);
+        eprintln!("{name} at 12 mm: {}", stdout(&o).lines().next().unwrap_or(""));
+        assert!(num(&r, "seam_gap_max_mm") <= 1.0, "{name}: {}", r["seam_gap_max_mm"]);
+        assert!(num(&r, "inverted_triangles") <= 5.0, "{name}: {}", r["inverted_triangles"]);
+        assert!(num(&r, "stretch_p95") < 0.12, "{name}: {}", r["stretch_p95"]);
+        assert!(num(&r, "substeps_per_frame") >= 32.0, "substeps scale with the mesh");
+    }
+}
