@@ -1,11 +1,11 @@
-//! The README's "See it sewn" images, from two finished, draped run folders (the tile,
-//! `examples/grid-tile.png`, is a bold p4m grid with a disc per cell, so a broken seam shows):
+//! The README's "See it sewn" images, from two finished, draped run folders (the built-in motif
+//! `grid` is a bold p4m grid with a disc per cell, so a broken seam shows):
 //!
 //! ```sh
-//! unseam run builtin:tshirt --pattern examples/grid-tile.png --group p4m --method naive \
+//! unseam run builtin:tshirt --pattern builtin:grid --method naive \
 //!     --tile-mm 80 --marks none -o /tmp/drape-naive
 //! unseam drape /tmp/drape-naive --drape-view-px 560
-//! unseam run builtin:tshirt --pattern examples/grid-tile.png --group p4m --method shape \
+//! unseam run builtin:tshirt --pattern builtin:grid --method shape \
 //!     --tile-mm 80 --marks none -o /tmp/drape-shape
 //! unseam drape /tmp/drape-shape --drape-view-px 560
 //! cargo run --release -p unseam-drape --example readme_images -- /tmp/drape-naive /tmp/drape-shape docs/images

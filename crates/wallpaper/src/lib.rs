@@ -10,6 +10,7 @@
 
 mod check;
 mod color;
+mod grid_motif;
 mod group;
 mod isometry;
 mod lattice;

@@ -99,6 +99,10 @@ pub const NAMED_MOTIFS: [(&str, GroupName, u64); 6] = [
     ("trefoil", GroupName::P3, 6),
 ];
 
+/// `builtin:grid`: a bold p4m grid with a disc per cell (`grid_motif.rs`), where a break at a
+/// seam shows at a glance.
+pub const GRID_MOTIF: &str = "grid";
+
 /// Default seed of `builtin:GROUP`.
 pub const DEFAULT_SEED: u64 = 1;
 
@@ -179,6 +183,19 @@ impl Tile {
     /// or a named motif (`builtin:pinwheel`, see [`NAMED_MOTIFS`]).
     pub fn builtin(name: &str) -> Result<Tile, TileError> {
         let bare = name.trim().strip_prefix("builtin:").unwrap_or(name.trim());
+        if bare.eq_ignore_ascii_case(GRID_MOTIF) {
+            let rgba = crate::grid_motif::grid_rgba(DEFAULT_SIZE_PX);
+            let square = Vec2::new(1.0, 1.0);
+            let source = format!("builtin:{GRID_MOTIF}");
+            return Tile::from_rgba(
+                rgba,
+                DEFAULT_SIZE_PX,
+                DEFAULT_SIZE_PX,
+                square,
+                Some(GroupName::P4m),
+                &source,
+            );
+        }
         let (group, seed) = if let Ok(g) = bare.parse::<GroupName>() {
             (g, DEFAULT_SEED)
         } else if let Some((_, g, s)) =
@@ -189,7 +206,7 @@ impl Tile {
             return Err(TileError::UnknownBuiltin {
                 name: name.into(),
                 groups: GroupName::ALL.map(|g| g.as_str()).join(", "),
-                named: NAMED_MOTIFS.map(|(n, _, _)| n).join(", "),
+                named: format!("{}, {GRID_MOTIF}", NAMED_MOTIFS.map(|(n, _, _)| n).join(", ")),
             });
         };
         let mut tile = Tile::from_motif(&Group::new(group), seed, DEFAULT_SIZE_PX)?;
