@@ -125,6 +125,10 @@ pub fn metrics_table(m: &Metrics, max_seam_mm: f64) -> String {
     out
 }
 
+/// A seam whose C0 exceeds this (mm) is called out at the end of a run of a seamless method
+/// (`unseam check`'s default limit).
+pub const BROKEN_SEAM_MM: f64 = 0.05;
+
 /// A few lines for the end of a run.
 pub fn metrics_summary(m: &Metrics) -> String {
     let o = &m.overall;
@@ -150,6 +154,23 @@ pub fn metrics_summary(m: &Metrics) -> String {
             "inside pieces: {cuts} cut edges (patch or tile boundaries), C0 max {:.3} mm",
             o.cut_c0_max_mm
         );
+    }
+    // A seamless method's seam that breaks is news (the baseline `naive` breaks them all).
+    if m.method != "naive" {
+        let broken: Vec<String> = m
+            .seams
+            .iter()
+            .filter(|x| !x.folded() && !(x.c0_max_mm <= BROKEN_SEAM_MM))
+            .map(|x| format!("{} ({:.2} mm)", x.name, x.c0_max_mm))
+            .collect();
+        if !broken.is_empty() {
+            let _ = writeln!(
+                s,
+                "NOT CONTINUOUS: {} seam(s) over {BROKEN_SEAM_MM} mm: {}",
+                broken.len(),
+                broken.join(", ")
+            );
+        }
     }
     let folded: Vec<&str> =
         m.seams.iter().filter(|x| x.folded()).map(|x| x.name.as_str()).collect();
