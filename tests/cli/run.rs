@@ -623,3 +623,38 @@ fn quick_run(
     args.extend(extra.iter().map(|s| s.into()));
     (unseam(args), out)
 }
+
+/// `--method crossfield` through the command line: the run names no broken seam, `unseam check`
+/// recomputes the metrics from the files and passes (seams and the patch boundaries inside
+/// pieces), and a group without 4-fold corners is refused with the method to use instead.
+#[test]
+fn crossfield_runs_and_check_passes_seams_and_cuts() {
+    let (o, out) = quick_run(
+        &data("garmentcode/tshirt.json"),
+        "builtin:p4g",
+        "crossfield-p4g",
+        &["--method", "crossfield", "--tile-mm", "60"],
+    );
+    let said = format!("{}{}", stdout(&o), stderr(&o));
+    assert!(o.status.success(), "{said}");
+    assert!(said.contains("method crossfield"), "{said}");
+    assert!(!said.contains("NOT CONTINUOUS") && !said.contains("FOLDED"), "{said}");
+    assert!(said.contains("inside pieces:") && said.contains("C0 max 0.000 mm"), "{said}");
+    let check = unseam(["check".as_ref(), out.as_os_str()]);
+    assert_eq!(check.status.code(), Some(0), "{}", stdout(&check));
+    let report = std::fs::read_to_string(out.join("report.json")).unwrap_or_default();
+    let v: serde_json::Value = serde_json::from_str(&report).unwrap_or_default();
+    let pieces = v["metrics"]["pieces"].as_array().cloned().unwrap_or_default();
+    assert_eq!(pieces.len(), 8, "{report:.300}");
+    assert!(pieces.iter().all(|p| p["cut_edges"].as_u64().unwrap_or(0) > 0
+        && p["cut_c0_max_mm"].as_f64().unwrap_or(1.0) <= 0.01));
+
+    let (o, _) = quick_run(
+        &data("garmentcode/tshirt.json"),
+        "builtin:p6m",
+        "crossfield-p6m",
+        &["--method", "crossfield"],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("use --method sixfold"), "{}", stderr(&o));
+}

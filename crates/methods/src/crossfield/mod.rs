@@ -49,7 +49,7 @@ impl Default for CrossfieldOptions {
             field: FieldOptions::default(),
             snap_mm: 20.0,
             max_rounds: 8,
-            size_rule: SizeRule::Mean,
+            size_rule: SizeRule::Balanced,
             spacing_mm: 6.0,
             collapse_slivers: true,
         }
