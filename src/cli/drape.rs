@@ -9,7 +9,7 @@ use anyhow::Result;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use unseam_drape::blender::BlenderOutcome;
-use unseam_drape::{DrapeOptions, drape_folder};
+use unseam_drape::{DrapeOptions, drape_folder_with};
 
 /// Arguments of `unseam drape`.
 #[derive(clap::Args)]
@@ -71,7 +71,9 @@ pub fn drape_into(dir: &Path, settings: &Settings, quiet: bool, blender: bool) -
     let opts = settings.options();
     let stages = Stages::new(quiet);
     let stage = stages.start("drape", opts.solver.frames());
-    let drape = drape_folder(dir, &opts, &mut |_, _| stage.tick());
+    let drape = drape_folder_with(dir, &opts, &mut |_, _| stage.tick(), &mut |w| {
+        eprintln!("WARNING: {w}");
+    });
     let _ = stage.end();
     let drape = drape?;
     let title = format!("{} — sewn", drape.report.garment);
@@ -83,6 +85,9 @@ pub fn drape_into(dir: &Path, settings: &Settings, quiet: bool, blender: bool) -
     )?;
     write_atomic(&dir.join("drape.json"), drape.report.to_json().as_bytes())?;
     println!("{}", drape.report.summary());
+    for line in drape.report.warning_lines() {
+        println!("{line}");
+    }
     println!("wrote garment3d.glb, drape.png, drape.html and drape.json into {}", dir.display());
     if blender {
         match unseam_drape::blender::run_blender(&drape.start, dir)

@@ -51,6 +51,13 @@ fn drape_garment(name: &str) -> Value {
     let inverted = num(&r, "inverted_triangles");
     let stretch = num(&r, "stretch_p95");
     let wall = num(&r["wall_time_s"], "total");
+    // A good drape has nothing to warn about; the simulated time is exactly frames × 1/60 s.
+    assert_eq!(r["fell"], false, "{name}: {}", stdout(&o));
+    assert_eq!(r["warnings"], serde_json::json!([]), "{name}: {}", stdout(&o));
+    assert!(!stdout(&o).contains("WARNING"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("(max "), "the headline has stretch max: {}", stdout(&o));
+    assert_eq!(num(&r, "simulated_s"), 4.0);
+    assert!(num(&r, "top_m") > 0.9);
     eprintln!(
         "{name}: seam gap max {gap:.4} mm, inverted {inverted}, stretch p95 {:.2} %, {} \
          triangles, {} iterations, {wall:.2} s",
@@ -124,6 +131,12 @@ fn drape_is_deterministic_and_run_drape_matches() {
     let o = unseam(args.iter().copied().chain(["30".as_ref()]));
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(report(&dir)["arrangement"], "cylinder");
+    assert!(
+        stdout(&o).contains("WARNING: 2 of 2 pieces have no GarmentCode 3D placement")
+            && stdout(&o).contains("automatic"),
+        "{}",
+        stdout(&o)
+    );
     let glb = std::fs::read(dir.join("garment3d.glb")).unwrap_or_default();
     let png = std::fs::read(dir.join("drape.png")).unwrap_or_default();
     assert!(glb.len() > 1000 && png.len() > 1000);
@@ -169,6 +182,98 @@ fn drape_of_a_folder_that_is_not_a_run_says_so() {
     let o =
         unseam(["drape".as_ref(), dir.as_os_str(), "--drape-spacing-mm".as_ref(), "0".as_ref()]);
     assert_eq!(o.status.code(), Some(2));
+    let missing = dir.join("no-such-run");
+    let o = unseam(["drape".as_ref(), missing.as_os_str()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no such folder"), "{}", stderr(&o));
+}
+
+/// Rewrite one run folder's garment.unseam.json: `edit` gets every piece's placement.
+fn edit_placements(dir: &Path, edit: impl Fn(usize, &mut Value)) {
+    let path = dir.join("garment.unseam.json");
+    let text = std::fs::read_to_string(&path).unwrap_or_default();
+    let mut g: Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}"));
+    let pieces = g["pieces"].as_array_mut().unwrap_or_else(|| panic!("no pieces"));
+    for (i, p) in pieces.iter_mut().enumerate() {
+        edit(i, &mut p["placement"]);
+    }
+    std::fs::write(&path, serde_json::to_string(&g).unwrap_or_default())
+        .unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// A piece placed 10 km away is refused at once, naming it (the old 5 mm step search took
+/// minutes); one 9 m away is drawn in without delay. A garment started inside the body falls to
+/// the floor: the drape succeeds but says so, in the headline and in drape.json. A damaged
+/// parameterization.json is named once.
+#[test]
+fn drape_refuses_far_pieces_and_warns_when_the_garment_falls() {
+    let dir = run_folder(&data("garmentcode/tshirt.json"), "tshirt-placement");
+    let fast = [
+        "drape".as_ref(),
+        dir.as_os_str(),
+        "-q".as_ref(),
+        "--drape-spacing-mm".as_ref(),
+        "30".as_ref(),
+    ];
+    edit_placements(&dir, |i, p| {
+        if i == 2 {
+            p["translation_mm"][0] = 1e7.into();
+        }
+    });
+    let t = std::time::Instant::now();
+    let o = unseam(fast);
+    assert_eq!(o.status.code(), Some(2), "{}", stdout(&o));
+    assert!(t.elapsed().as_secs_f64() < 5.0, "took {:?}", t.elapsed());
+    let e = stderr(&o);
+    assert!(e.contains("left_sleeve_b") && e.contains("10 m") && e.contains("translation"), "{e}");
+
+    edit_placements(&dir, |i, p| {
+        if i == 2 {
+            p["translation_mm"][0] = 9000.0.into();
+        }
+    });
+    let t = std::time::Instant::now();
+    let o = unseam(fast);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(t.elapsed().as_secs_f64() < 20.0, "took {:?}", t.elapsed());
+
+    // Every piece moved onto the body's mid-plane z = 0: inside the body, nothing holds it.
+    edit_placements(&dir, |_, p| p["translation_mm"][2] = 0.0.into());
+    let o = unseam(fast);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("WARNING: the garment fell") && out.contains("does not fit"), "{out}");
+    let r = report(&dir);
+    assert_eq!(r["fell"], true);
+    assert!(num(&r, "top_m") < 0.9, "{}", r["top_m"]);
+    assert!(r["warnings"][0].as_str().is_some_and(|w| w.contains("fell")), "{}", r["warnings"]);
+
+    std::fs::write(dir.join("parameterization.json"), "{").unwrap_or_else(|e| panic!("{e}"));
+    let o = unseam(fast);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert_eq!(e.matches("parameterization.json").count(), 1, "{e}");
+}
+
+/// A hand-written garment that is smaller than the body proxy (the dart example): automatic
+/// arrangement and large stretch are both warned about.
+#[test]
+fn drape_warns_about_a_guessed_start_and_large_stretch() {
+    let dir = run_folder(&root().join("examples/dart.unseam.json"), "dart");
+    let o = unseam([
+        "drape".as_ref(),
+        dir.as_os_str(),
+        "-q".as_ref(),
+        "--drape-spacing-mm".as_ref(),
+        "30".as_ref(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("automatic") && out.contains("smaller than the body proxy"), "{out}");
+    let r = report(&dir);
+    assert!(num(&r, "stretch_p95") > 0.2, "{}", r["stretch_p95"]);
+    let warnings = r["warnings"].as_array().map_or(0, Vec::len);
+    assert!(warnings >= 2, "{}", r["warnings"]);
 }
 
 /// The 12 mm drape mesh (32 substeps per frame): seams still close; deep folds may turn a few

@@ -22,6 +22,16 @@ pub enum DrapeError {
         /// What is wrong and what to do.
         reason: String,
     },
+    /// `garment.unseam.json` or `parameterization.json` could not be loaded; the loader's
+    /// message, which names the file.
+    #[error(
+        "{0}; the run folder's files are damaged or from another version — run `unseam run` again"
+    )]
+    Load(String),
+    /// A piece's 3D start cannot be used (too far from the body, not finite); the message names
+    /// the piece and says what to fix.
+    #[error("{0}")]
+    Placement(String),
     /// The garment could not be meshed for the simulation.
     #[error("cannot mesh the garment for the drape: {0}")]
     Mesh(#[from] unseam_mesh::MeshError),
@@ -30,7 +40,8 @@ pub enum DrapeError {
     Options(String),
     /// The simulation produced a position that is not a finite number.
     #[error(
-        "the cloth simulation diverged (piece {piece}); try a finer --spacing-mm or more --substeps"
+        "the cloth simulation diverged (piece {piece}); try a finer --drape-spacing-mm or more \
+         --drape-substeps"
     )]
     Diverged {
         /// The first piece with a non-finite vertex.

@@ -12,7 +12,9 @@
 //!   neighbours (turned inside out) or has collapsed to no area. A triangle with no neighbour
 //!   counts by its area alone.
 //!
-//! The first inverted triangles are listed with their piece and 3D position.
+//! The most stretched edge is named with its piece, 3D midpoint, rest length and how many seam
+//! pairs its vertices are in. The first inverted triangles are listed with their piece and 3D
+//! position.
 //!
 //! Percentiles are nearest-rank on the sorted values (deterministic).
 
@@ -37,6 +39,8 @@ pub struct Measures {
     pub stretch_p95: f64,
     /// Largest max(0, ℓ/ℓ₀ − 1).
     pub stretch_max: f64,
+    /// Where the largest stretch is (`None` without edges).
+    pub stretch_max_at: Option<StretchedEdge>,
     /// 95th percentile of max(0, 1 − ℓ/ℓ₀) over the edges.
     pub compression_p95: f64,
     /// Triangles.
@@ -51,6 +55,22 @@ pub struct Measures {
 
 /// How many inverted triangles [`Measures::inverted_at`] lists.
 pub const MAX_LISTED: usize = 20;
+
+/// The most stretched edge.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StretchedEdge {
+    /// Its piece.
+    pub piece: String,
+    /// Its two vertices (indices into the piece's mesh).
+    pub vertices: [u32; 2],
+    /// Its midpoint in 3D, mm.
+    pub at_mm: [f64; 3],
+    /// Its rest length, mm.
+    pub rest_mm: f64,
+    /// Seam pairs its two vertices are in, in all: 0 inside a piece, 1–2 along a seam, more at a
+    /// seam corner (where several seams meet, e.g. an underarm).
+    pub seam_pairs: usize,
+}
 
 /// One inverted triangle.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -102,13 +122,19 @@ pub fn measure(g: &SewnGarment) -> Measures {
         }
     }
     let seam_gap_p95_mm = percentile(&mut gaps, 0.95);
+    let mut in_pairs: std::collections::BTreeMap<(u32, u32), usize> = Default::default();
+    for s in &g.seams {
+        *in_pairs.entry(s.a).or_default() += 1;
+        *in_pairs.entry(s.b).or_default() += 1;
+    }
+    let mut stretch_max_at: Option<(f64, StretchedEdge)> = None;
     let mut strain = Vec::new();
     let mut squeeze = Vec::new();
     let mut triangles = 0;
     let mut inverted = 0;
     let mut min_ratio = f64::INFINITY;
     let mut inverted_at = Vec::new();
-    for p in &g.pieces {
+    for (pi, p) in g.pieces.iter().enumerate() {
         let mut edges: Vec<(u32, u32, usize)> = Vec::with_capacity(p.triangles.len() * 3);
         for (ti, t) in p.triangles.iter().enumerate() {
             for k in 0..3 {
@@ -127,8 +153,24 @@ pub fn measure(g: &SewnGarment) -> Measures {
             let l0 = ((r0[0] - r1[0]).powi(2) + (r0[1] - r1[1]).powi(2)).sqrt() * 1e-3;
             let l = norm(sub(p.position[a as usize], p.position[b as usize]));
             if l0 > 0.0 {
-                strain.push((l / l0 - 1.0).max(0.0));
+                let e = (l / l0 - 1.0).max(0.0);
+                strain.push(e);
                 squeeze.push((1.0 - l / l0).max(0.0));
+                if e > 0.0 && stretch_max_at.as_ref().is_none_or(|(m, _)| e > *m) {
+                    let (pa, pb) = (p.position[a as usize], p.position[b as usize]);
+                    let mid = scale(add(pa, pb), 0.5e3);
+                    let pairs = |v: u32| in_pairs.get(&(pi as u32, v)).copied().unwrap_or(0);
+                    stretch_max_at = Some((
+                        e,
+                        StretchedEdge {
+                            piece: p.name.clone(),
+                            vertices: [a, b],
+                            at_mm: mid.map(|v| (v * 10.0).round() / 10.0),
+                            rest_mm: (l0 * 1e4).round() / 10.0,
+                            seam_pairs: pairs(a) + pairs(b),
+                        },
+                    ));
+                }
             }
             let mut m = k + 1;
             while m < edges.len() && edges[m].0 == a && edges[m].1 == b {
@@ -175,6 +217,7 @@ pub fn measure(g: &SewnGarment) -> Measures {
         edges,
         stretch_p95,
         stretch_max,
+        stretch_max_at: stretch_max_at.map(|(_, e)| e),
         compression_p95,
         triangles,
         inverted_triangles: inverted,

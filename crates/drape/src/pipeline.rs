@@ -1,9 +1,9 @@
 //! The drape of a run folder, start to end: read the folder ([`crate::run_folder`]), assemble
 //! ([`crate::assembly`]), draw the pieces in to the body ([`crate::placement::snug`]; the body is
 //! [`Body::standard_for`] the garment's height), simulate ([`crate::solver`]),
-//! measure ([`crate::measure`]), and make the bytes of `garment3d.glb` ([`crate::glb`]) and
-//! `drape.png` ([`crate::raster`]) and the report. Writing files is the caller's (the command
-//! line writes them atomically).
+//! measure ([`crate::measure`]), judge ([`crate::warnings`]), and make the bytes of
+//! `garment3d.glb` ([`crate::glb`]) and `drape.png` ([`crate::raster`]) and the report. Writing
+//! files is the caller's (the command line writes them atomically).
 
 use crate::assembly::assemble;
 use crate::body::Body;
@@ -17,6 +17,7 @@ use crate::report::{Constraints, DrapeReport, FORMAT, VERSION, WallTimes};
 use crate::run_folder::{RunFolder, read_run_folder};
 use crate::sewn::SewnGarment;
 use crate::solver::{SolverOptions, simulate};
+use crate::warnings::{outcome_warnings, slow_warning};
 use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;
@@ -83,6 +84,18 @@ pub fn drape_folder(
     opts: &DrapeOptions,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<Drape, DrapeError> {
+    drape_folder_with(dir, opts, progress, &mut |_| {})
+}
+
+/// [`drape_folder`], calling `notice(warning)` as soon as a warning is known before the
+/// simulation (a slow simulation, see [`crate::warnings::slow_warning`]) so that it can be shown
+/// while the simulation runs; every warning is also in the report.
+pub fn drape_folder_with(
+    dir: &Path,
+    opts: &DrapeOptions,
+    progress: &mut dyn FnMut(u64, u64),
+    notice: &mut dyn FnMut(&str),
+) -> Result<Drape, DrapeError> {
     if !(opts.spacing_mm.is_finite() && opts.spacing_mm >= 2.0) {
         return Err(DrapeError::Options(format!(
             "the drape mesh spacing must be at least 2 mm, got {}",
@@ -99,14 +112,10 @@ pub fn drape_folder(
     let t1 = Instant::now();
     let assembled = assemble(&run, opts.spacing_mm)?;
     let mut sewn = assembled.sewn;
-    let top = sewn
-        .pieces
-        .iter()
-        .flat_map(|p| p.position.iter().map(|q| q[1]))
-        .fold(f64::NEG_INFINITY, f64::max);
-    let body = Body::standard_for(top);
+    let body = Body::standard_for(garment_top(&sewn));
     let mut start: Vec<Vec<[f64; 3]>> = sewn.pieces.iter().map(|p| p.position.clone()).collect();
-    snug(&mut start, &body);
+    let names: Vec<String> = sewn.pieces.iter().map(|p| p.name.clone()).collect();
+    snug(&mut start, &names, &body)?;
     for (p, s) in sewn.pieces.iter_mut().zip(start) {
         p.position = s;
     }
@@ -120,7 +129,20 @@ pub fn drape_folder(
         let scaled = (solver.substeps as f64 * fineness * fineness).ceil();
         solver.substeps = scaled.min(1000.0) as u32;
     }
+    let vertices: usize = sewn.pieces.iter().map(|p| p.position.len()).sum();
+    let mut warnings = Vec::new();
+    if let Some(w) = slow_warning(
+        opts.spacing_mm,
+        vertices,
+        solver.substeps,
+        solver.frames() * solver.substeps as u64,
+    ) {
+        notice(&w);
+        warnings.push(w);
+    }
+    let start_top_m = garment_top(&start);
     let stats = simulate(&mut sewn, &body, &solver, progress)?;
+    let top_m = garment_top(&sewn);
     let t_sim = t2.elapsed().as_secs_f64();
     let t3 = Instant::now();
     let measures = measure(&sewn);
@@ -144,6 +166,16 @@ pub fn drape_folder(
     let png = unseam_render::encode_png(&rgba, w, h, 96.0, "drape")
         .map_err(|e| DrapeError::Encode { what: "drape.png".into(), reason: e.to_string() })?;
     let t_export = t3.elapsed().as_secs_f64();
+    let unplaced = run.garment.pieces.iter().filter(|p| p.placement.is_none()).count();
+    let (fell, outcome) = outcome_warnings(
+        &measures,
+        assembled.arrangement,
+        unplaced,
+        sewn.pieces.len(),
+        start_top_m,
+        top_m,
+    );
+    warnings.extend(outcome);
     let report = DrapeReport {
         format: FORMAT,
         version: VERSION,
@@ -152,7 +184,7 @@ pub fn drape_folder(
         spacing_mm: opts.spacing_mm,
         arrangement: assembled.arrangement.name(),
         body: "standard",
-        vertices: sewn.pieces.iter().map(|p| p.position.len()).sum(),
+        vertices,
         constraints: Constraints {
             stretch: stats.stretch_constraints,
             bending: stats.bend_constraints,
@@ -162,6 +194,10 @@ pub fn drape_folder(
         substeps_per_frame: solver.substeps,
         iterations: stats.substeps,
         simulated_s: stats.simulated_seconds,
+        start_top_m,
+        top_m,
+        fell,
+        warnings,
         measures,
         wall_time_s: WallTimes {
             read: t_read,
@@ -172,4 +208,9 @@ pub fn drape_folder(
         },
     };
     Ok(Drape { start, sewn, glb, png, report, run })
+}
+
+/// Height of a garment's highest vertex, m (−∞ without vertices).
+fn garment_top(g: &SewnGarment) -> f64 {
+    g.pieces.iter().flat_map(|p| p.position.iter().map(|q| q[1])).fold(f64::NEG_INFINITY, f64::max)
 }

@@ -54,6 +54,15 @@ pub struct DrapeReport {
     pub iterations: u64,
     /// Simulated time, s.
     pub simulated_s: f64,
+    /// Height of the garment's top (its highest vertex) at the 3D start, after drawing in, m.
+    pub start_top_m: f64,
+    /// Height of the settled garment's top, m.
+    pub top_m: f64,
+    /// The garment fell off the body proxy (see [`crate::warnings`]).
+    pub fell: bool,
+    /// What the drape warns about, each saying what to do (see [`crate::warnings`]); empty
+    /// when the drape looks right.
+    pub warnings: Vec<String>,
     /// The settled garment's measurements.
     #[serde(flatten)]
     pub measures: Measures,
@@ -81,17 +90,23 @@ impl DrapeReport {
         s
     }
 
+    /// The `WARNING: …` lines the command prints after the summary, one per warning.
+    pub fn warning_lines(&self) -> Vec<String> {
+        self.warnings.iter().map(|w| format!("WARNING: {w}")).collect()
+    }
+
     /// The one-line summary the command prints.
     pub fn summary(&self) -> String {
         format!(
-            "{}: {} pieces, {} triangles, {} iterations; seam gap max {:.3} mm, stretch p95 {:.2} %, \
-             {} inverted triangles; {:.2} s (simulation {:.2} s)",
+            "{}: {} pieces, {} triangles, {} iterations; seam gap max {:.3} mm, \
+             stretch p95 {:.2} % (max {:.1} %), {} inverted triangles; {:.2} s (simulation {:.2} s)",
             self.garment,
             self.pieces,
             self.measures.triangles,
             self.iterations,
             self.measures.seam_gap_max_mm,
             100.0 * self.measures.stretch_p95,
+            100.0 * self.measures.stretch_max,
             self.measures.inverted_triangles,
             self.wall_time_s.total,
             self.wall_time_s.simulation

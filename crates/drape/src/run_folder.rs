@@ -73,6 +73,9 @@ fn job_settings(path: &Path) -> Result<(f64, f64), DrapeError> {
 
 /// Read a run folder.
 pub fn read_run_folder(dir: &Path) -> Result<RunFolder, DrapeError> {
+    if !dir.exists() {
+        return Err(read_err(dir, "no such folder"));
+    }
     if !dir.is_dir() {
         return Err(read_err(dir, "not a folder"));
     }
@@ -80,15 +83,16 @@ pub fn read_run_folder(dir: &Path) -> Result<RunFolder, DrapeError> {
     if !garment_path.is_file() {
         return Err(read_err(&garment_path, "no such file"));
     }
+    // The loaders' messages start with the file's path already.
     let garment = unseam_garment::load_garment(&garment_path)
-        .map_err(|e| content_err(&garment_path, e.to_string()))?
+        .map_err(|e| DrapeError::Load(e.to_string()))?
         .garment;
     let param_path = dir.join("parameterization.json");
     if !param_path.is_file() {
         return Err(read_err(&param_path, "no such file"));
     }
     let param: Parameterization = unseam_param::read_parameterization(&param_path)
-        .map_err(|e| content_err(&param_path, e.to_string()))?;
+        .map_err(|e| DrapeError::Load(e.to_string()))?;
     let (dpi, allowance) = job_settings(&dir.join("job.toml"))?;
     let stems = unseam_render::file_stems(garment.pieces.iter().map(|p| p.name.as_str()));
     let mut frames = Vec::with_capacity(garment.pieces.len());

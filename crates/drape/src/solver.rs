@@ -140,7 +140,8 @@ pub struct SolveStats {
     pub frames: u64,
     /// Substeps (= constraint iterations) in all.
     pub substeps: u64,
-    /// Simulated time, s.
+    /// Simulated time, s: frames × frame length (computed, not summed, so 240 frames of 1/60 s
+    /// are 4 s, not 4.0000000000002).
     pub simulated_seconds: f64,
     /// Stretch constraints.
     pub stretch_constraints: usize,
@@ -248,9 +249,10 @@ pub fn simulate(
     let bounds = body.bounds(skin);
     let mut v = vec![[0.0; 3]; x.len()];
     let mut prev = x.clone();
-    let mut t = 0.0;
     for frame in 0..frames {
-        for _ in 0..opts.substeps {
+        for sub_k in 0..opts.substeps {
+            // The time at the substep's start: step count × h, not a running sum (which drifts).
+            let t = (frame * opts.substeps as u64 + sub_k as u64) as f64 * h;
             let sewing = t < opts.sew_seconds;
             let gravity = if sewing {
                 0.0
@@ -290,7 +292,6 @@ pub fn simulate(
             for i in 0..x.len() {
                 v[i] = scale(sub(x[i], prev[i]), 1.0 / h);
             }
-            t += h;
         }
         progress(frame + 1, frames);
     }
@@ -304,7 +305,7 @@ pub fn simulate(
     Ok(SolveStats {
         frames,
         substeps: frames * opts.substeps as u64,
-        simulated_seconds: t,
+        simulated_seconds: frames as f64 * opts.frame_seconds,
         stretch_constraints: stretch.len(),
         bend_constraints: bend.len(),
         seam_constraints: seams.len(),

@@ -1,6 +1,6 @@
 //! Assembly and measurement on the shared GarmentCode garments: the seam vertex pairs really are
 //! the points sewing joins (equal normalised arclength, b reversed), and the measures see a seam
-//! gap, stretch and an inverted triangle where there is one.
+//! gap, stretch (and its most stretched edge) and an inverted triangle where there is one.
 
 use std::path::PathBuf;
 use unseam_drape::assembly::seam_pairs;
@@ -119,4 +119,11 @@ fn measures_see_gaps_stretch_and_inversion() {
     let m = measure(&g);
     // Edge 0–2 doubles; edges 1–2 and 2–3 go from 100 mm to √5 · 100 mm, the largest.
     assert!((m.stretch_max - (5f64.sqrt() - 1.0)).abs() < 1e-9, "{m:?}");
+    // The first of the two (edge 1–2 in sorted order) is named, off every seam.
+    let at = m.stretch_max_at.clone().unwrap_or_else(|| panic!("no stretched edge named: {m:?}"));
+    assert_eq!(
+        (at.piece.as_str(), at.vertices, at.rest_mm, at.seam_pairs),
+        ("b", [1, 2], 100.0, 0)
+    );
+    assert_eq!(at.at_mm, [150.0, 100.0, 2.0]);
 }

@@ -160,7 +160,7 @@ pub fn metrics_summary(m: &Metrics) -> String {
         let broken: Vec<String> = m
             .seams
             .iter()
-            .filter(|x| !x.folded() && !(x.c0_max_mm <= BROKEN_SEAM_MM))
+            .filter(|x| !x.folded() && (x.c0_max_mm.is_nan() || x.c0_max_mm > BROKEN_SEAM_MM))
             .map(|x| format!("{} ({:.2} mm)", x.name, x.c0_max_mm))
             .collect();
         if !broken.is_empty() {
