@@ -1,5 +1,19 @@
 //! Method `crossfield`: cross-field guided quadrangulation with one square tile per quad
 //! (thesis ch. 6), for p4, p4m and p4g prints, whose square cell has 4-fold centres at its corners.
+//!
+//! Pipeline (one module per stage, docs/crossfield.md): `field` (6.1) → `singularity` (6.2) →
+//! `separatrix` (6.3, Alg. 1) → `continuation` (6.3.1, automatic) → `arrangement` and `patches`
+//! (6.4) → `line_groups` (6.5) → `patch_map` (6.5), then right-to-wrong seams (`mirror_sides`).
+//!
+//! Why it is continuous: every patch maps onto a rectangle [0, w] × [0, h] with integer w, h, its
+//! corners on lattice points, which are 4-fold centres; two patches sharing an edge (inside a
+//! piece, or across a seam by normalised arclength) map it onto grid segments of equal integer
+//! length, both linearly in the same parameter, so the two maps differ by an orientation-preserving
+//! isometry taking lattice points to lattice points — a quarter turn about a 4-fold centre, a half
+//! turn about an edge midpoint (a 2-fold centre) or an integer translation, all in p4 ⊂ p4m, p4g.
+//!
+//! Invariants of the result: the parameterization's pieces are in garment order; every triangle's
+//! pattern points belong to one patch; no face that is not four-sided is mapped (it is reported).
 
 pub mod arrangement;
 pub mod continuation;
