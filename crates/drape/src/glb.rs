@@ -137,18 +137,5 @@ pub fn garment3d_glb(g: &SewnGarment, pngs: &[Vec<u8>], body: Option<&PlainMesh>
         "accessors": b.accessors, "bufferViews": b.views,
         "buffers": [{"byteLength": b.bin.len()}],
     });
-    let mut js = doc.to_string().into_bytes();
-    pad4(&mut js, b' ');
-    let total = 12 + 8 + js.len() + 8 + b.bin.len();
-    let mut out = Vec::with_capacity(total);
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(js.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&js);
-    out.extend_from_slice(&(b.bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(&b.bin);
-    out
+    unseam_render::glb_container(&doc, std::mem::take(&mut b.bin))
 }

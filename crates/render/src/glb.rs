@@ -23,6 +23,26 @@ fn pad4(buf: &mut Vec<u8>, byte: u8) {
     }
 }
 
+/// The glTF 2.0 binary container around a document and its buffer: the 12-byte header, the JSON
+/// chunk padded with spaces and the BIN chunk padded with zeros to 4 bytes (glTF 2.0 §4.4).
+pub fn glb_container(doc: &Value, mut bin: Vec<u8>) -> Vec<u8> {
+    pad4(&mut bin, 0);
+    let mut js = doc.to_string().into_bytes();
+    pad4(&mut js, b' ');
+    let total = 12 + 8 + js.len() + 8 + bin.len();
+    let mut out = Vec::with_capacity(total);
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(js.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&js);
+    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"BIN\0");
+    out.extend_from_slice(&bin);
+    out
+}
+
 /// The `.glb` bytes.
 pub fn garment_glb(pieces: &[GlbPiece]) -> Vec<u8> {
     let mut bin: Vec<u8> = Vec::new();
@@ -88,18 +108,5 @@ pub fn garment_glb(pieces: &[GlbPiece]) -> Vec<u8> {
         "accessors": accessors, "bufferViews": views,
         "buffers": [{"byteLength": bin.len()}],
     });
-    let mut js = doc.to_string().into_bytes();
-    pad4(&mut js, b' ');
-    let total = 12 + 8 + js.len() + 8 + bin.len();
-    let mut out = Vec::with_capacity(total);
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(js.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&js);
-    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(&bin);
-    out
+    glb_container(&doc, bin)
 }

@@ -32,7 +32,7 @@ pub use allowance::{BoundaryEdge, BoundaryEdges, Nearest};
 pub use canvas::Canvas;
 pub use error::RenderError;
 pub use frame::{MM_PER_INCH, PieceFrame};
-pub use glb::{GlbPiece, garment_glb};
+pub use glb::{GlbPiece, garment_glb, glb_container};
 pub use layout::{Layout, Placed, pack};
 pub use marks::{CUT_WIDTH_MM, Marks, PieceMarks, STITCH_WIDTH_MM};
 pub use mesh_figure::seam_label;
