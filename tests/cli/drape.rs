@@ -10,22 +10,28 @@ use std::path::{Path, PathBuf};
 
 /// A fast run of `garment` (naive method, 25 dpi, no marks) into a fresh folder.
 fn run_folder(garment: &Path, name: &str) -> PathBuf {
+    run_folder_with(garment, name, &[])
+}
+
+/// A fast naive run of `garment` into a fresh folder, with `extra` flags (e.g. `--drape`).
+fn run_folder_with(garment: &Path, name: &str, extra: &[&str]) -> PathBuf {
     let dir = temp_dir(&format!("drape-{name}"));
-    let o = unseam([
-        "run".as_ref(),
-        garment.as_os_str(),
-        "--pattern".as_ref(),
-        "builtin:p4g".as_ref(),
-        "--method".as_ref(),
-        "naive".as_ref(),
-        "--dpi".as_ref(),
-        "25".as_ref(),
-        "--marks".as_ref(),
-        "none".as_ref(),
-        "-q".as_ref(),
-        "-o".as_ref(),
-        dir.as_os_str(),
-    ]);
+    let mut args: Vec<std::ffi::OsString> = vec![
+        "run".into(),
+        garment.into(),
+        "--pattern".into(),
+        "builtin:p4g".into(),
+        "--method".into(),
+        "naive".into(),
+        "--dpi".into(),
+        "25".into(),
+        "--marks".into(),
+        "none".into(),
+        "-q".into(),
+    ];
+    args.extend(extra.iter().map(|s| s.into()));
+    args.extend(["-o".into(), dir.clone().into_os_string()]);
+    let o = unseam(args);
     assert!(o.status.success(), "run {name}: {}", stderr(&o));
     dir
 }
@@ -145,24 +151,7 @@ fn drape_is_deterministic_and_run_drape_matches() {
     assert!(std::fs::read(dir.join("garment3d.glb")).unwrap_or_default() == glb, "glb differs");
     assert!(std::fs::read(dir.join("drape.png")).unwrap_or_default() == png, "png differs");
 
-    let again = temp_dir("drape-tube-run");
-    let o = unseam([
-        "run".as_ref(),
-        tube.as_os_str(),
-        "--pattern".as_ref(),
-        "builtin:p4g".as_ref(),
-        "--method".as_ref(),
-        "naive".as_ref(),
-        "--dpi".as_ref(),
-        "25".as_ref(),
-        "--marks".as_ref(),
-        "none".as_ref(),
-        "-q".as_ref(),
-        "--drape".as_ref(),
-        "-o".as_ref(),
-        again.as_os_str(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let again = run_folder_with(&tube, "tube-run", &["--drape"]);
     let o = unseam(["drape".as_ref(), dir.as_os_str(), "-q".as_ref()]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
