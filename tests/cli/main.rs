@@ -2,6 +2,7 @@
 
 mod drape;
 mod garment;
+mod golden;
 mod mesh;
 mod metrics;
 mod run;
