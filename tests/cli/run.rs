@@ -297,15 +297,27 @@ fn layout_pdf_renders_at_the_fabric_width_and_pieces_do_not_overlap() {
     let width_mm = nums[2] / 72.0 * 25.4;
     assert!((width_mm - 1067.0).abs() < 0.1, "page width {width_mm} mm");
     let prefix = out.join("pdfpage");
-    let o = std::process::Command::new("pdftoppm")
+    let rendered = match std::process::Command::new("pdftoppm")
         .args(["-r", "10", "-png", "-singlefile"])
         .arg(out.join("layout.pdf"))
         .arg(&prefix)
         .output()
-        .expect("pdftoppm runs (install poppler-utils)");
-    assert!(o.status.success(), "pdftoppm: {}", String::from_utf8_lossy(&o.stderr));
-    let page = read_png_any(&out.join("pdfpage.png"));
-    assert!((page.0 as f64 - 1067.0 / 25.4 * 10.0).abs() <= 1.0, "rendered width {}", page.0);
+    {
+        Ok(o) => Some(o),
+        Err(e) if std::env::var("UNSEAM_SKIP_SYSTEM_TESTS").is_ok_and(|v| v == "1") => {
+            eprintln!("SKIPPED the layout.pdf render (UNSEAM_SKIP_SYSTEM_TESTS=1): pdftoppm: {e}");
+            None
+        }
+        Err(e) => panic!(
+            "cannot run pdftoppm ({e}): install the Debian package `poppler-utils`, or set \
+             UNSEAM_SKIP_SYSTEM_TESTS=1 to skip this check"
+        ),
+    };
+    if let Some(o) = rendered {
+        assert!(o.status.success(), "pdftoppm: {}", String::from_utf8_lossy(&o.stderr));
+        let page = read_png_any(&out.join("pdfpage.png"));
+        assert!((page.0 as f64 - 1067.0 / 25.4 * 10.0).abs() <= 1.0, "rendered width {}", page.0);
+    }
     // No overlap, and every piece on the roll: from the layout in report.json.
     let report: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("report.json")).expect("report"))

@@ -10,9 +10,10 @@
 //! playwright-core) opens the three pages in one Chromium and writes the screenshots to
 //! `$CARGO_TARGET_TMPDIR/drape-browser/`.
 //!
-//! Needs Node, `viewer/node_modules` (`cd viewer && npm ci`) and Chromium (`/usr/bin/chromium`,
-//! or `$CHROMIUM`). With `CI` set (as `.ci/run` runs) a missing one fails the test; otherwise the
-//! test prints what is missing and passes without running.
+//! Needs Node (Debian: `nodejs`), `viewer/node_modules` (`cd viewer && npm ci`) and Chromium
+//! (Debian: `chromium`, at `/usr/bin/chromium` or `$CHROMIUM`). A missing one fails the test with
+//! the package to install; only `UNSEAM_SKIP_SYSTEM_TESTS=1` turns that into a skip, which is then
+//! printed (a skipped test must never look like a passed one by accident).
 
 use image::RgbaImage;
 use kurbo::Point;
@@ -38,21 +39,24 @@ fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn in_ci() -> bool {
-    std::env::var("CI").is_ok_and(|v| !v.is_empty() && v != "0" && v != "false")
+/// Whether the user asked to skip tests whose system tools are missing
+/// (`UNSEAM_SKIP_SYSTEM_TESTS=1`); without it a missing tool fails the test.
+fn skip_allowed() -> bool {
+    std::env::var("UNSEAM_SKIP_SYSTEM_TESTS").is_ok_and(|v| v == "1")
 }
 
 /// Why the browser test cannot run here, if it cannot.
 fn missing_tool(viewer: &Path, chromium: &Path) -> Option<String> {
     if !chromium.is_file() {
         return Some(format!(
-            "no Chromium at {} (apt-get install chromium, or set $CHROMIUM)",
+            "no Chromium at {} (Debian package `chromium`: apt-get install chromium, or set \
+             $CHROMIUM)",
             chromium.display()
         ));
     }
     match Command::new("node").arg("--version").output() {
         Ok(o) if o.status.success() => {}
-        _ => return Some("no `node` on PATH (Node 20 or newer)".into()),
+        _ => return Some("no `node` on PATH (Debian package `nodejs`, Node 20 or newer)".into()),
     }
     if !viewer.join("node_modules/playwright-core/package.json").is_file() {
         return Some(format!(
@@ -271,8 +275,8 @@ fn drape_html_shows_the_model_in_headless_chromium() {
     let viewer = repo_root().join("viewer");
     let chromium = PathBuf::from(std::env::var("CHROMIUM").unwrap_or("/usr/bin/chromium".into()));
     if let Some(why) = missing_tool(&viewer, &chromium) {
-        assert!(!in_ci(), "browser test cannot run in CI: {why}");
-        eprintln!("skipping the drape.html browser test (not CI): {why}");
+        assert!(skip_allowed(), "the drape.html browser test cannot run: {why}");
+        eprintln!("SKIPPED the drape.html browser test (UNSEAM_SKIP_SYSTEM_TESTS=1): {why}");
         return;
     }
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("drape-browser");
@@ -331,8 +335,8 @@ fn committed_bundle_is_the_build_of_its_source() {
     let viewer = repo_root().join("viewer");
     if !viewer.join("node_modules/esbuild/package.json").is_file() {
         let why = "no viewer/node_modules/esbuild (run `cd viewer && npm ci`)";
-        assert!(!in_ci(), "bundle check cannot run in CI: {why}");
-        eprintln!("skipping the bundle check (not CI): {why}");
+        assert!(skip_allowed(), "the viewer bundle check cannot run: {why}");
+        eprintln!("SKIPPED the viewer bundle check (UNSEAM_SKIP_SYSTEM_TESTS=1): {why}");
         return;
     }
     let out = Command::new("node")
