@@ -202,10 +202,67 @@ fn meshes_cover_their_pieces_with_good_triangles() {
 
 #[test]
 fn meshing_is_deterministic() {
-    let g = load(&root().join("tests/data/garmentcode/tshirt.json"));
-    let a = mesh(&g, 5.0);
-    let b = mesh(&g, 5.0);
-    assert_eq!(a, b);
+    for name in ["tshirt", "skirt_8_panels"] {
+        let g = load(&root().join(format!("tests/data/garmentcode/{name}.json")));
+        let a = mesh(&g, 5.0);
+        let b = mesh(&g, 5.0);
+        assert_eq!(a, b, "{name}");
+    }
+}
+
+/// FNV-1a over every vertex coordinate's bits and every triangle index of every piece.
+fn mesh_digest(m: &GarmentMesh) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |x: u64| {
+        for b in x.to_le_bytes() {
+            h = (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for p in &m.pieces {
+        eat(p.vertices.len() as u64);
+        for v in &p.vertices {
+            eat(v.x.to_bits());
+            eat(v.y.to_bits());
+        }
+        for t in &p.triangles {
+            t.iter().for_each(|&i| eat(u64::from(i)));
+        }
+    }
+    h
+}
+
+const CHILD_ENV: &str = "UNSEAM_MESH_DIGEST_CHILD";
+
+/// Hash tables are seeded per process, so a dependence on their iteration order shows up between
+/// processes even where one process happens to repeat itself: mesh skirt_8_panels (whose straight
+/// panel sides once made spade's bulk loading order-dependent) in two child processes of this
+/// test binary and compare the meshes' digests with this process's.
+#[test]
+fn meshing_is_deterministic_across_processes() {
+    let g = load(&root().join("tests/data/garmentcode/skirt_8_panels.json"));
+    let digest = mesh_digest(&mesh(&g, 5.0));
+    if std::env::var_os(CHILD_ENV).is_some() {
+        println!("mesh digest {digest:016x}");
+        return;
+    }
+    let exe = match std::env::current_exe() {
+        Ok(e) => e,
+        Err(e) => panic!("{e}"),
+    };
+    for child in 0..2 {
+        let out = std::process::Command::new(&exe)
+            .args(["--exact", "meshing_is_deterministic_across_processes", "--nocapture"])
+            .env(CHILD_ENV, "1")
+            .output();
+        let out = match out {
+            Ok(o) => o,
+            Err(e) => panic!("cannot run {}: {e}", exe.display()),
+        };
+        assert!(out.status.success(), "child {child} failed");
+        let text = String::from_utf8_lossy(&out.stdout);
+        let want = format!("mesh digest {digest:016x}");
+        assert!(text.contains(&want), "child {child} meshed differently: {text}");
+    }
 }
 
 #[test]
