@@ -55,24 +55,14 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
     let s = stages.start("tile", 0);
     let (group, tile, tile_warnings) = inputs::group_and_tile(job)?;
     stages.finish(s);
-    let method_name = if job.method == "auto" {
-        method::best_method(group.name).to_string()
-    } else if method::METHODS.contains(&job.method.as_str()) {
-        job.method.clone()
-    } else {
-        bail!(
-            "unknown method '{}'; expected one of: auto, {}",
-            job.method,
-            method::METHODS.join(", ")
-        );
-    };
+    let method = method::resolve(job, &group)?;
     let s = stages.start("method", 0);
-    let (param, method_warnings) =
-        method::parameterize(&method_name, &loaded.garment, &group, job.tile_mm, &job.seams)?;
+    let outcome = method::parameterize(method, &loaded.garment, &group, job)?;
     stages.finish(s);
+    let param = outcome.parameterization;
     let mut warnings: Vec<String> = loaded.warnings.iter().map(|w| w.to_string()).collect();
     warnings.extend(tile_warnings);
-    warnings.extend(method_warnings);
+    warnings.extend(outcome.warnings.iter().map(|w| w.to_string()));
     let ctx = outputs::Context {
         job,
         garment: &loaded.garment,
@@ -87,7 +77,7 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
     let written = outputs::write_all(&ctx, &mut stages)?;
     Ok(Summary {
         out_dir: out_dir.to_path_buf(),
-        method: method_name,
+        method: method.name().to_string(),
         garment: loaded.garment.name.clone(),
         pieces: loaded.garment.pieces.len(),
         fabric_length_mm: written.layout.length_mm,

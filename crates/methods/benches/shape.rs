@@ -8,9 +8,10 @@ use std::hint::black_box;
 use std::path::PathBuf;
 use unseam_garment::{Garment, load_garment};
 use unseam_mesh::{MeshOptions, mesh_garment};
-use unseam_methods::shape::{
-    PieceSystem, ShapeOptions, TransferSystem, UntanglePiece, place_corners, shape_on_mesh,
-    shape_with_stages, sync_rotations, untangle,
+use unseam_methods::ShapeOptions;
+use unseam_methods::stages::shape::{
+    PieceSystem, TransferSystem, UntanglePiece, place_corners, shape_on_mesh, shape_with_stages,
+    sync_rotations, untangle,
 };
 use unseam_wallpaper::{Group, GroupName};
 

@@ -1,11 +1,11 @@
 //! Timing of the whole sixfold method (meshing included) on the GarmentCode tshirt at tile sizes
-//! 30, 60 and 120 mm.
+//! 30, 60 and 120 mm, through `Method::run` as the command line calls it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::PathBuf;
 use unseam_garment::load_garment;
-use unseam_methods::sixfold::{SixfoldOptions, sixfold};
+use unseam_methods::{Method, Options, Print};
 use unseam_wallpaper::{Group, GroupName};
 
 fn tshirt(c: &mut Criterion) {
@@ -21,8 +21,9 @@ fn tshirt(c: &mut Criterion) {
     for tile in [30.0, 60.0, 120.0] {
         g.bench_function(format!("tile_{tile}mm"), |b| {
             b.iter(|| {
-                let r = sixfold(black_box(&garment), &group, tile, &SixfoldOptions::default());
-                black_box(r.map(|r| r.stats.output_triangles).unwrap_or(0))
+                let print = Print { group: group.clone(), tile_mm: tile };
+                let r = Method::Sixfold.run(black_box(&garment), &print, &Options::default());
+                black_box(r.map(|o| o.parameterization.pieces.len()).unwrap_or(0))
             })
         });
     }

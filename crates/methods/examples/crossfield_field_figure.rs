@@ -13,8 +13,8 @@ use kurbo::{Point, Vec2};
 use std::path::{Path, PathBuf};
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
 use unseam_garment::{Garment, load_garment};
-use unseam_methods::crossfield::field::{FieldKind, FieldOptions, garment_cross_fields};
-use unseam_methods::crossfield::piece_field::PieceCrossField;
+use unseam_methods::stages::crossfield::{PieceCrossField, garment_cross_fields};
+use unseam_methods::{FieldKind, FieldOptions};
 
 /// Finest grid of the cross glyphs (mm); wide garments get a coarser one (about
 /// [`GLYPHS_ACROSS`] glyphs across the image).

@@ -10,7 +10,8 @@ use kurbo::Point;
 use std::path::PathBuf;
 use tiny_skia::{Color, Paint, PathBuilder, Pixmap, Stroke, Transform};
 use unseam_garment::load_garment;
-use unseam_methods::crossfield::{CrossfieldOptions, crossfield};
+use unseam_methods::CrossfieldOptions;
+use unseam_methods::stages::crossfield::crossfield;
 use unseam_param::PieceParam;
 use unseam_wallpaper::{Group, GroupName};
 

@@ -1,10 +1,52 @@
-//! Parameterization methods. Each method is one module that returns the common
-//! [`Parameterization`](unseam_param::Parameterization):
-//! - [`naive`]: pieces cut from ordinary printed yardage (the baseline; no continuity);
-//! - [`sixfold`]: p6/p6m through a seam-matched triangulation (thesis ch. 4);
-//! - [`shape`]: texture-space shape optimisation with seam transfer functions (thesis ch. 5).
+//! Parameterization methods: given a garment and a print (its wallpaper group and tile size),
+//! each method returns the common [`Parameterization`](unseam_param::Parameterization) — per
+//! piece a triangle mesh in mm and per-corner pattern-space points — through one entry,
+//! [`Method::run`]:
+//! - `naive`: pieces cut from ordinary printed yardage (the baseline; no continuity; any group);
+//! - `sixfold`: p6/p6m through a seam-matched triangulation, one equilateral tile per triangle
+//!   (thesis ch. 4);
+//! - `shape`: p4/p4m/p4g by texture-space shape optimisation with seam transfer functions
+//!   (thesis ch. 5);
+//! - `crossfield`: p4/p4m/p4g by cross-field guided quadrangulation, one square tile per quad
+//!   (thesis ch. 6).
+//!
+//! [`Method::auto_for`] picks the method for a group, [`Method::resolve`] reads a name (or
+//! `auto`). The [`Outcome`] carries the typed [`MethodWarning`]s (seams left discontinuous and
+//! why) and the method's serialisable [`MethodReport`]. Each method's options, report and error
+//! types are re-exported here; the stage functions behind them are in [`stages`], for
+//! benchmarks, figures and tests only.
 
-pub mod crossfield;
-pub mod naive;
-pub mod shape;
-pub mod sixfold;
+mod crossfield;
+mod error;
+mod method;
+mod naive;
+mod report;
+mod serde_point;
+mod shape;
+mod sixfold;
+pub mod stages;
+mod warning;
+
+pub use error::MethodError;
+pub use method::{Method, Options, Outcome, Print, UnknownMethod};
+pub use report::MethodReport;
+pub use warning::{MethodWarning, SeamBreak};
+
+pub use naive::{NAIVE_GAP_MM, NaiveOptions};
+
+pub use sixfold::{
+    MAX_BOUNDARY_ROUNDS, MAX_CALIBRATION_ROUNDS, SixfoldError, SixfoldOptions, SixfoldStats,
+    SixfoldTimings,
+};
+
+pub use shape::{
+    CornerPlacement, FreeBoundary, RotationSync, SeamCurve, SeamMode, SearchBudget, ShapeError,
+    ShapeOptions, ShapeReport, Solver, Transfer, UnmatchedSeam, UntangleRound,
+    harmonic::HarmonicError, translation::CornerError,
+};
+
+pub use crossfield::{
+    CrossfieldOptions, CrossfieldReport, LayoutError, PieceReport, continuation::AlignmentReport,
+    error::CrossfieldError, field::FieldOptions, line_groups::SizeRule, patches::NotQuad,
+    piece_field::FieldKind,
+};

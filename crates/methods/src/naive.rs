@@ -14,12 +14,30 @@
 //! yardage, as when cut).
 
 use unseam_garment::Garment;
-use unseam_mesh::GarmentMesh;
+use unseam_mesh::{GarmentMesh, MeshError, MeshOptions, mesh_garment};
 use unseam_param::{Parameterization, PieceParam};
 use unseam_wallpaper::Group;
 
 /// Gap between neighbouring pieces on the yardage, mm.
 pub const NAIVE_GAP_MM: f64 = 20.0;
+
+/// Options of the naive method.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct NaiveOptions {
+    /// The mesh the pattern points are given on. Default [`MeshOptions::default`].
+    pub mesh: MeshOptions,
+}
+
+/// Mesh the garment with `opts.mesh`, then [`naive`].
+pub fn run(
+    garment: &Garment,
+    group: &Group,
+    tile_mm: f64,
+    opts: &NaiveOptions,
+) -> Result<Parameterization, MeshError> {
+    let mesh = mesh_garment(garment, &opts.mesh)?;
+    Ok(naive(garment, &mesh, group, tile_mm))
+}
 
 /// Map every piece of `mesh` (one per garment piece, in garment order) as cut from yardage.
 pub fn naive(

@@ -9,9 +9,10 @@
 use std::path::PathBuf;
 use unseam_garment::{Garment, load_garment};
 use unseam_mesh::{MeshOptions, mesh_garment};
-use unseam_methods::crossfield::{CrossfieldOptions, crossfield};
-use unseam_methods::naive::naive;
-use unseam_methods::shape::{ShapeOptions, shape};
+use unseam_methods::stages::crossfield::crossfield;
+use unseam_methods::stages::naive;
+use unseam_methods::stages::shape::shape;
+use unseam_methods::{CrossfieldOptions, ShapeOptions};
 use unseam_metrics::{Metrics, evaluate};
 use unseam_wallpaper::{Group, GroupName};
 

@@ -7,9 +7,10 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 use unseam_garment::{ARCLEN_ACCURACY_MM, Garment, load_garment};
-use unseam_methods::crossfield::field::{FieldKind, FieldOptions, garment_cross_fields};
-use unseam_methods::crossfield::piece_field::{PieceCrossField, StreamEnd};
-use unseam_methods::crossfield::separatrix::trace_streamline;
+use unseam_methods::stages::crossfield::{
+    PieceCrossField, StreamEnd, garment_cross_fields, trace_streamline,
+};
+use unseam_methods::{FieldKind, FieldOptions};
 
 const GARMENTS: [&str; 5] = ["tshirt", "pants", "circle_skirt", "skirt_8_panels", "shirt_lapel"];
 

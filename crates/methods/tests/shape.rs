@@ -5,14 +5,12 @@ use proptest::prelude::*;
 use std::path::PathBuf;
 use unseam_garment::{Garment, load_garment};
 use unseam_mesh::{MeshOptions, mesh_garment};
-use unseam_methods::naive::naive;
-use unseam_methods::shape::dense::SymMatrix;
-use unseam_methods::shape::lattice_search::{
-    SearchBudget, Solver, closest_lattice_point, objective,
+use unseam_methods::stages::naive;
+use unseam_methods::stages::shape::{
+    RotationEdge, Row, SymMatrix, closest_lattice_point, evaluate, objective, shape, shape_on_mesh,
+    solve_mixed, sync_rotations,
 };
-use unseam_methods::shape::least_squares::{Row, evaluate, solve_mixed};
-use unseam_methods::shape::rotation::{RotationEdge, sync_rotations};
-use unseam_methods::shape::{SeamMode, ShapeOptions, shape, shape_on_mesh};
+use unseam_methods::{SeamMode, SearchBudget, ShapeOptions, Solver};
 use unseam_metrics::triangle_distortion;
 use unseam_wallpaper::{Group, GroupName};
 

@@ -6,8 +6,9 @@
 use std::path::PathBuf;
 use unseam_garment::{Garment, load_garment};
 use unseam_mesh::{MeshOptions, mesh_garment};
-use unseam_methods::naive::naive;
-use unseam_methods::sixfold::{SixfoldError, SixfoldOptions, sixfold};
+use unseam_methods::stages::naive;
+use unseam_methods::stages::sixfold::sixfold;
+use unseam_methods::{SixfoldError, SixfoldOptions};
 use unseam_metrics::evaluate;
 use unseam_wallpaper::{Group, GroupName};
 

@@ -159,7 +159,7 @@ mod tests {
         let mesh =
             unseam_mesh::mesh_garment(&g, &unseam_mesh::MeshOptions::default()).expect("mesh");
         let group = unseam_wallpaper::Group::new(unseam_wallpaper::GroupName::P6m);
-        let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0);
+        let param = unseam_methods::stages::naive(&g, &mesh, &group, 60.0);
         let opts = RasterOptions { dpi: 100.0, ..RasterOptions::default() };
         let mut allowance_px = 0;
         for (gp, pp) in g.pieces.iter().zip(&param.pieces) {

@@ -162,7 +162,7 @@ mod tests {
         let mesh =
             unseam_mesh::mesh_garment(&g, &unseam_mesh::MeshOptions::default()).expect("mesh");
         let group = unseam_wallpaper::Group::new(unseam_wallpaper::GroupName::P6m);
-        let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0);
+        let param = unseam_methods::stages::naive(&g, &mesh, &group, 60.0);
         let tile = Tile::builtin("builtin:p6m").expect("builtin tile");
         let opts = RasterOptions { dpi: 40.0, band_rows: 7, ..RasterOptions::default() };
         let piece =

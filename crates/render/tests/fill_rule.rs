@@ -58,7 +58,7 @@ fn tshirt_pieces_have_no_double_cover_and_no_holes() {
     let g = unseam_garment::load_garment(&path).expect("tshirt loads").garment;
     let mesh = unseam_mesh::mesh_garment(&g, &unseam_mesh::MeshOptions::default()).expect("mesh");
     let group = unseam_wallpaper::Group::new(unseam_wallpaper::GroupName::P6m);
-    let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0);
+    let param = unseam_methods::stages::naive(&g, &mesh, &group, 60.0);
     let opts = RasterOptions { dpi: 100.0, ..RasterOptions::default() };
     for p in prepare_pieces(&g, &param, &opts).expect("prepared") {
         let counts = coverage_counts(&p);

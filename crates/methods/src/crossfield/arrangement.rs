@@ -120,7 +120,25 @@ pub fn build_arrangement(
     samples_per_segment: &dyn Fn(usize) -> usize,
 ) -> Arrangement {
     let mut arr = Arrangement::default();
-    // Boundary vertices, sorted along the loop: key (segment, s).
+    let nodes = sorted_nodes(boundary_nodes, lines);
+    let boundary_vertex = add_boundary_vertices(&mut arr, &nodes, boundary_point);
+    for (i, n) in nodes.iter().enumerate() {
+        let m = nodes[(i + 1) % nodes.len()];
+        let edge = boundary_edge(*n, m, segments, boundary_point, samples_per_segment);
+        arr.edges.push(Edge {
+            from: boundary_vertex[&key(n.segment, n.s)],
+            to: boundary_vertex[&key(m.segment, m.s)],
+            ..edge
+        });
+    }
+    add_line_edges(&mut arr, &nodes, lines);
+    arr.faces = walk_faces(&arr);
+    arr
+}
+
+/// Boundary vertices, sorted along the loop by (segment, s): the given nodes and every line
+/// end on the boundary, duplicates merged.
+fn sorted_nodes(boundary_nodes: &[BoundaryNode], lines: &[LineInput]) -> Vec<BoundaryNode> {
     let mut nodes: Vec<BoundaryNode> = boundary_nodes.to_vec();
     for l in lines {
         nodes.extend(l.start);
@@ -130,8 +148,18 @@ pub fn build_arrangement(
         (a.segment, a.s).partial_cmp(&(b.segment, b.s)).unwrap_or(std::cmp::Ordering::Equal)
     });
     nodes.dedup_by(|a, b| a.segment == b.segment && (a.s - b.s).abs() < 1e-12);
+    nodes
+}
+
+/// One vertex per boundary node, in node order (so a node's index is its vertex id); the map
+/// from (segment, s) to vertex id.
+fn add_boundary_vertices(
+    arr: &mut Arrangement,
+    nodes: &[BoundaryNode],
+    boundary_point: &dyn Fn(usize, f64) -> Point,
+) -> BTreeMap<(usize, u64), usize> {
     let mut boundary_vertex = BTreeMap::new();
-    for n in &nodes {
+    for n in nodes {
         let id = arr.vertices.len();
         arr.vertices.push(Vertex {
             point: boundary_point(n.segment, n.s),
@@ -139,54 +167,75 @@ pub fn build_arrangement(
         });
         boundary_vertex.insert(key(n.segment, n.s), id);
     }
-    // Boundary edges between consecutive nodes (wrapping round the loop).
-    for (i, n) in nodes.iter().enumerate() {
-        let m = nodes[(i + 1) % nodes.len()];
-        let mut points = vec![boundary_point(n.segment, n.s)];
-        // Pieces of segments the edge runs over: (segment, s from, s to).
-        let mut runs = Vec::new();
-        if m.segment == n.segment && m.s > n.s {
-            runs.push((n.segment, n.s, m.s));
-        } else {
-            runs.push((n.segment, n.s, 1.0));
-            let mut seg = (n.segment + 1) % segments;
-            while seg != m.segment {
-                runs.push((seg, 0.0, 1.0));
-                seg = (seg + 1) % segments;
-            }
-            if m.s > 0.0 {
-                runs.push((m.segment, 0.0, m.s));
-            }
+    boundary_vertex
+}
+
+/// The boundary edge from node `n` to the next node `m` (wrapping round the loop): its polyline
+/// over every segment piece it runs along, its kind and arclength span (`to`/`from` left 0).
+fn boundary_edge(
+    n: BoundaryNode,
+    m: BoundaryNode,
+    segments: usize,
+    boundary_point: &dyn Fn(usize, f64) -> Point,
+    samples_per_segment: &dyn Fn(usize) -> usize,
+) -> Edge {
+    let mut points = vec![boundary_point(n.segment, n.s)];
+    // Pieces of segments the edge runs over: (segment, s from, s to).
+    let mut runs = Vec::new();
+    if m.segment == n.segment && m.s > n.s {
+        runs.push((n.segment, n.s, m.s));
+    } else {
+        runs.push((n.segment, n.s, 1.0));
+        let mut seg = (n.segment + 1) % segments;
+        while seg != m.segment {
+            runs.push((seg, 0.0, 1.0));
+            seg = (seg + 1) % segments;
         }
-        for &(seg, a, b) in &runs {
-            let steps = ((b - a) * samples_per_segment(seg).max(1) as f64).ceil().max(1.0) as usize;
-            for j in 1..=steps {
-                points.push(boundary_point(seg, a + (b - a) * j as f64 / steps as f64));
-            }
+        if m.s > 0.0 {
+            runs.push((m.segment, 0.0, m.s));
         }
-        if let Some(p) = points.last_mut() {
-            *p = boundary_point(m.segment, m.s);
-        }
-        let single = runs.len() == 1;
-        arr.edges.push(Edge {
-            from: boundary_vertex[&key(n.segment, n.s)],
-            to: boundary_vertex[&key(m.segment, m.s)],
-            points,
-            kind: EdgeKind::Boundary { segment: n.segment },
-            boundary_s: if single { (runs[0].1, runs[0].2) } else { (n.s, f64::NAN) },
-        });
     }
-    // Interior end vertices of lines (singularities), identified by exact position.
-    let mut interior_vertex: BTreeMap<(u64, u64), usize> = BTreeMap::new();
-    let mut end_vertex = |arr: &mut Arrangement, p: Point, b: Option<BoundaryNode>| -> usize {
-        if let Some(n) = b {
-            return node_index(&nodes, n);
+    for &(seg, a, b) in &runs {
+        let steps = ((b - a) * samples_per_segment(seg).max(1) as f64).ceil().max(1.0) as usize;
+        for j in 1..=steps {
+            points.push(boundary_point(seg, a + (b - a) * j as f64 / steps as f64));
         }
-        *interior_vertex.entry((p.x.to_bits(), p.y.to_bits())).or_insert_with(|| {
+    }
+    if let Some(p) = points.last_mut() {
+        *p = boundary_point(m.segment, m.s);
+    }
+    let single = runs.len() == 1;
+    Edge {
+        from: 0,
+        to: 0,
+        points,
+        kind: EdgeKind::Boundary { segment: n.segment },
+        boundary_s: if single { (runs[0].1, runs[0].2) } else { (n.s, f64::NAN) },
+    }
+}
+
+/// The vertex of a line end: its boundary node's, or an interior vertex (a singularity)
+/// identified by exact position, created on first use.
+struct LineEnds<'a> {
+    nodes: &'a [BoundaryNode],
+    interior: BTreeMap<(u64, u64), usize>,
+}
+
+impl LineEnds<'_> {
+    fn vertex(&mut self, arr: &mut Arrangement, p: Point, b: Option<BoundaryNode>) -> usize {
+        if let Some(n) = b {
+            return node_index(self.nodes, n);
+        }
+        *self.interior.entry((p.x.to_bits(), p.y.to_bits())).or_insert_with(|| {
             arr.vertices.push(Vertex { point: p, on_boundary: None });
             arr.vertices.len() - 1
         })
-    };
+    }
+}
+
+/// A vertex at every crossing between lines, then every line cut at its crossings into edges.
+fn add_line_edges(arr: &mut Arrangement, nodes: &[BoundaryNode], lines: &[LineInput]) {
+    let mut ends = LineEnds { nodes, interior: BTreeMap::new() };
     // Crossings between lines: (line, polyline segment index, t) -> vertex.
     let crossings = line_crossings(lines);
     let mut cuts: Vec<Vec<(usize, f64, usize)>> = vec![Vec::new(); lines.len()];
@@ -198,44 +247,54 @@ pub fn build_arrangement(
     }
     for (li, l) in lines.iter().enumerate() {
         let (Some(&first), Some(&last)) = (l.points.first(), l.points.last()) else { continue };
-        let v0 = end_vertex(&mut arr, first, l.start);
-        let v1 = end_vertex(&mut arr, last, l.end);
+        let v0 = ends.vertex(arr, first, l.start);
+        let v1 = ends.vertex(arr, last, l.end);
         let mut c = cuts[li].clone();
         c.sort_by(|a, b| (a.0, a.1).partial_cmp(&(b.0, b.1)).unwrap_or(std::cmp::Ordering::Equal));
-        let mut from = v0;
-        let mut pts = vec![first];
-        let mut next_cut = 0;
-        for i in 0..l.points.len() - 1 {
-            while next_cut < c.len() && c[next_cut].0 == i {
-                let v = c[next_cut].2;
-                let p = arr.vertices[v].point;
-                pts.push(p);
-                arr.edges.push(Edge {
-                    from,
-                    to: v,
-                    points: std::mem::take(&mut pts),
-                    kind: EdgeKind::Line { line: li },
-                    boundary_s: (0.0, 0.0),
-                });
-                from = v;
-                pts.push(p);
-                next_cut += 1;
-            }
-            pts.push(l.points[i + 1]);
-        }
-        if let Some(p) = pts.last_mut() {
-            *p = arr.vertices[v1].point;
-        }
-        arr.edges.push(Edge {
-            from,
-            to: v1,
-            points: pts,
-            kind: EdgeKind::Line { line: li },
-            boundary_s: (0.0, 0.0),
-        });
+        cut_line(arr, li, &l.points, (v0, v1), &c);
     }
-    arr.faces = walk_faces(&arr);
-    arr
+}
+
+/// Line `li` (polyline `points` from vertex `ends.0` to `ends.1`) as edges between its sorted
+/// crossings `cuts` (polyline segment index, t, vertex).
+fn cut_line(
+    arr: &mut Arrangement,
+    li: usize,
+    points: &[Point],
+    (v0, v1): (usize, usize),
+    cuts: &[(usize, f64, usize)],
+) {
+    let mut from = v0;
+    let mut pts = vec![points[0]];
+    let mut next_cut = 0;
+    for i in 0..points.len() - 1 {
+        while next_cut < cuts.len() && cuts[next_cut].0 == i {
+            let v = cuts[next_cut].2;
+            let p = arr.vertices[v].point;
+            pts.push(p);
+            arr.edges.push(Edge {
+                from,
+                to: v,
+                points: std::mem::take(&mut pts),
+                kind: EdgeKind::Line { line: li },
+                boundary_s: (0.0, 0.0),
+            });
+            from = v;
+            pts.push(p);
+            next_cut += 1;
+        }
+        pts.push(points[i + 1]);
+    }
+    if let Some(p) = pts.last_mut() {
+        *p = arr.vertices[v1].point;
+    }
+    arr.edges.push(Edge {
+        from,
+        to: v1,
+        points: pts,
+        kind: EdgeKind::Line { line: li },
+        boundary_s: (0.0, 0.0),
+    });
 }
 
 /// Index of the boundary node (= its vertex id) equal to `n` up to the merge tolerance, else the

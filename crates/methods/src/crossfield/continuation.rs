@@ -54,7 +54,7 @@ pub fn end_snap_s(len: f64) -> f64 {
 pub type Tracer<'a> = dyn Fn(usize, Point, StreamEnd, Vec2) -> Option<Streamline> + 'a;
 
 /// What the alignment did, for the report.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
 pub struct AlignmentReport {
     /// Endpoint pairs snapped together.
     pub snapped: usize,

@@ -50,7 +50,7 @@
 
 use super::corners::{piece_corners, representation_jump, unit_tangent};
 use super::error::CrossfieldError;
-use super::piece_field::{FieldDiagnostics, PieceCrossField, PieceField};
+use super::piece_field::{FieldDiagnostics, FieldKind, PieceCrossField, PieceField};
 use super::separatrix::trace_separatrices;
 use super::singularity::find_singularities;
 use faer::Mat;
@@ -67,19 +67,6 @@ use unseam_mesh::{HarmonicSolver, MeshOptions, PieceMesh, mesh_garment};
 pub const GL_EPSILON_SPACINGS: f64 = 2.0;
 /// MBO/Ginzburg–Landau: number of diffuse-and-renormalise rounds.
 pub const GL_ITERATIONS: usize = 20;
-
-/// Which interpolation fills a piece's interior.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FieldKind {
-    /// Harmonic re z and im z.
-    Harmonic,
-    /// Ginzburg–Landau (eq. 2.11) by the MBO scheme.
-    GinzburgLandau,
-    /// Harmonic angle, z = e^{iφ}, where the boundary winding is 0 (else `Harmonic`).
-    AngleBased,
-    /// `AngleBased` where the winding is 0, else `Harmonic`.
-    Auto,
-}
 
 /// How to compute the garment's cross fields.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -126,16 +126,63 @@ pub fn line_groups(
     rule: SizeRule,
     collapse: bool,
 ) -> Result<Sizes, String> {
-    let offset: Vec<usize> = layouts
+    let edges = GlobalEdges::new(layouts);
+    let mut uf = UnionFind((0..edges.total).collect());
+    join_patch_sides(g, layouts, &edges, &mut uf)?;
+    join_seam_edges(g, layouts, &edges, &mut uf)?;
+    let (group, lengths) = number_groups(layouts, &edges, &mut uf);
+    let agg: Vec<f64> = lengths
         .iter()
-        .scan(0, |acc, l| {
-            let o = *acc;
-            *acc += l.arrangement.edges.len();
-            Some(o)
+        .map(|ls| match rule {
+            SizeRule::Mean => ls.iter().sum::<f64>() / ls.len() as f64,
+            SizeRule::Max => ls.iter().copied().fold(0.0, f64::max),
+            SizeRule::Balanced => ls.iter().sum::<f64>() / ls.len() as f64,
         })
         .collect();
-    let total: usize = layouts.iter().map(|l| l.arrangement.edges.len()).sum();
-    let mut uf = UnionFind((0..total).collect());
+    let mut size: Vec<u32> = match rule {
+        SizeRule::Balanced => lengths.iter().map(|ls| balanced_size(ls, tile_mm)).collect(),
+        _ => agg.iter().map(|a| ((a / tile_mm).round() as u32).max(1)).collect(),
+    };
+    let thesis = size.clone();
+    if collapse {
+        let uses = PatchUses::new(layouts, &group);
+        collapse_slivers(&mut size, &agg, &lengths, &uses, tile_mm);
+    }
+    let tiles = group.iter().map(|gs| gs.iter().map(|&id| size[id]).collect()).collect();
+    let tiles_thesis = group.iter().map(|gs| gs.iter().map(|&id| thesis[id]).collect()).collect();
+    let collapsed = size.iter().filter(|&&n| n == 0).count();
+    Ok(Sizes { tiles, group, groups: lengths.len(), tiles_thesis, collapsed })
+}
+
+/// Every piece's edges numbered garment-wide: piece `pi`'s edge `e` is `offset[pi] + e`.
+struct GlobalEdges {
+    offset: Vec<usize>,
+    total: usize,
+}
+
+impl GlobalEdges {
+    fn new(layouts: &[PieceLayout]) -> GlobalEdges {
+        let offset: Vec<usize> = layouts
+            .iter()
+            .scan(0, |acc, l| {
+                let o = *acc;
+                *acc += l.arrangement.edges.len();
+                Some(o)
+            })
+            .collect();
+        let total: usize = layouts.iter().map(|l| l.arrangement.edges.len()).sum();
+        GlobalEdges { offset, total }
+    }
+}
+
+/// Opposite sides of every patch hold the same number of tiles.
+fn join_patch_sides(
+    g: &Garment,
+    layouts: &[PieceLayout],
+    edges: &GlobalEdges,
+    uf: &mut UnionFind,
+) -> Result<(), String> {
+    let offset = &edges.offset;
     for (pi, l) in layouts.iter().enumerate() {
         for p in &l.patches {
             for (a, b) in [(0, 2), (1, 3)] {
@@ -153,6 +200,17 @@ pub fn line_groups(
             }
         }
     }
+    Ok(())
+}
+
+/// The two sides of every seam edge pair hold the same number of tiles.
+fn join_seam_edges(
+    g: &Garment,
+    layouts: &[PieceLayout],
+    edges: &GlobalEdges,
+    uf: &mut UnionFind,
+) -> Result<(), String> {
+    let offset = &edges.offset;
     for seam in &g.seams {
         let (a, b) = (seam.a, seam.b);
         let arr_a = &layouts[a.piece].arrangement;
@@ -179,14 +237,22 @@ pub fn line_groups(
             }
         }
     }
-    // Group ids in first-seen order, lengths, then integer sizes.
+    Ok(())
+}
+
+/// Group ids in first-seen order (`group[piece][edge]`) and every group's edge lengths.
+fn number_groups(
+    layouts: &[PieceLayout],
+    edges: &GlobalEdges,
+    uf: &mut UnionFind,
+) -> (Vec<Vec<usize>>, Vec<Vec<f64>>) {
     let mut root_group = std::collections::BTreeMap::new();
     let mut group = Vec::with_capacity(layouts.len());
     let mut lengths: Vec<Vec<f64>> = Vec::new();
     for (pi, l) in layouts.iter().enumerate() {
         let mut gs = Vec::with_capacity(l.arrangement.edges.len());
         for e in 0..l.arrangement.edges.len() {
-            let r = uf.find(offset[pi] + e);
+            let r = uf.find(edges.offset[pi] + e);
             let next = root_group.len();
             let id = *root_group.entry(r).or_insert(next);
             if id == lengths.len() {
@@ -197,79 +263,85 @@ pub fn line_groups(
         }
         group.push(gs);
     }
-    let agg: Vec<f64> = lengths
-        .iter()
-        .map(|ls| match rule {
-            SizeRule::Mean => ls.iter().sum::<f64>() / ls.len() as f64,
-            SizeRule::Max => ls.iter().copied().fold(0.0, f64::max),
-            SizeRule::Balanced => ls.iter().sum::<f64>() / ls.len() as f64,
-        })
-        .collect();
-    let mut size: Vec<u32> = match rule {
-        SizeRule::Balanced => lengths.iter().map(|ls| balanced_size(ls, tile_mm)).collect(),
-        _ => agg.iter().map(|a| ((a / tile_mm).round() as u32).max(1)).collect(),
-    };
-    // Beyond the thesis (ch. 7: "a quad cannot exceed the shortest patch edge"): a short group
-    // (mean under half a tile, no edge over a tile) takes zero tiles, shortest first, unless that
-    // would leave a patch with both sizes zero or smear more than MAX_COLLAPSED_AREA of any
-    // piece. Its patches collapse onto a grid line: a sliver between two nearly parallel lines
-    // no longer forces a row of squashed tiles on everything in its group.
-    struct PatchUse {
-        w: usize,
-        h: usize,
-        piece: usize,
-        area: f64,
-    }
-    let mut uses: Vec<PatchUse> = Vec::new();
-    let mut piece_area = vec![0.0f64; layouts.len()];
-    for (pi, l) in layouts.iter().enumerate() {
-        for p in &l.patches {
-            let area = face_area(&l.arrangement, &l.arrangement.faces[p.face]);
-            piece_area[pi] += area;
-            uses.push(PatchUse {
-                w: group[pi][p.sizing_edge(0) / 2],
-                h: group[pi][p.sizing_edge(1) / 2],
-                piece: pi,
-                area,
-            });
+    (group, lengths)
+}
+
+/// A patch's two size groups, its piece and area.
+struct PatchUse {
+    w: usize,
+    h: usize,
+    piece: usize,
+    area: f64,
+}
+
+/// Every patch's use of the groups, and every piece's patch area (mm²).
+struct PatchUses {
+    uses: Vec<PatchUse>,
+    piece_area: Vec<f64>,
+}
+
+impl PatchUses {
+    fn new(layouts: &[PieceLayout], group: &[Vec<usize>]) -> PatchUses {
+        let mut uses: Vec<PatchUse> = Vec::new();
+        let mut piece_area = vec![0.0f64; layouts.len()];
+        for (pi, l) in layouts.iter().enumerate() {
+            for p in &l.patches {
+                let area = face_area(&l.arrangement, &l.arrangement.faces[p.face]);
+                piece_area[pi] += area;
+                uses.push(PatchUse {
+                    w: group[pi][p.sizing_edge(0) / 2],
+                    h: group[pi][p.sizing_edge(1) / 2],
+                    piece: pi,
+                    area,
+                });
+            }
         }
+        PatchUses { uses, piece_area }
     }
-    let thesis = size.clone();
-    if collapse {
-        let longest: Vec<f64> =
-            lengths.iter().map(|ls| ls.iter().copied().fold(0.0, f64::max)).collect();
-        let mut candidates: Vec<usize> =
-            (0..agg.len()).filter(|&i| agg[i] < 0.5 * tile_mm && longest[i] < tile_mm).collect();
-        candidates.sort_by(|&a, &b| agg[a].total_cmp(&agg[b]).then(a.cmp(&b)));
-        let mut collapsed_area = vec![0.0f64; layouts.len()];
-        for c in candidates {
-            let mut extra = vec![0.0f64; layouts.len()];
-            let allowed = uses.iter().all(|u| {
-                let other = if u.w == c {
-                    u.h
-                } else if u.h == c {
-                    u.w
-                } else {
-                    return true;
-                };
-                extra[u.piece] += u.area;
-                other != c && size[other] > 0
-            }) && (0..layouts.len()).all(|pi| {
-                extra[pi] == 0.0
-                    || collapsed_area[pi] + extra[pi] <= MAX_COLLAPSED_AREA * piece_area[pi]
-            });
-            if allowed {
-                size[c] = 0;
-                for pi in 0..layouts.len() {
-                    collapsed_area[pi] += extra[pi];
-                }
+}
+
+/// Beyond the thesis (ch. 7: "a quad cannot exceed the shortest patch edge"): a short group
+/// (mean under half a tile, no edge over a tile) takes zero tiles, shortest first, unless that
+/// would leave a patch with both sizes zero or smear more than [`MAX_COLLAPSED_AREA`] of any
+/// piece. Its patches collapse onto a grid line: a sliver between two nearly parallel lines no
+/// longer forces a row of squashed tiles on everything in its group.
+fn collapse_slivers(
+    size: &mut [u32],
+    agg: &[f64],
+    lengths: &[Vec<f64>],
+    uses: &PatchUses,
+    tile_mm: f64,
+) {
+    let n_pieces = uses.piece_area.len();
+    let longest: Vec<f64> =
+        lengths.iter().map(|ls| ls.iter().copied().fold(0.0, f64::max)).collect();
+    let mut candidates: Vec<usize> =
+        (0..agg.len()).filter(|&i| agg[i] < 0.5 * tile_mm && longest[i] < tile_mm).collect();
+    candidates.sort_by(|&a, &b| agg[a].total_cmp(&agg[b]).then(a.cmp(&b)));
+    let mut collapsed_area = vec![0.0f64; n_pieces];
+    for c in candidates {
+        let mut extra = vec![0.0f64; n_pieces];
+        let allowed = uses.uses.iter().all(|u| {
+            let other = if u.w == c {
+                u.h
+            } else if u.h == c {
+                u.w
+            } else {
+                return true;
+            };
+            extra[u.piece] += u.area;
+            other != c && size[other] > 0
+        }) && (0..n_pieces).all(|pi| {
+            extra[pi] == 0.0
+                || collapsed_area[pi] + extra[pi] <= MAX_COLLAPSED_AREA * uses.piece_area[pi]
+        });
+        if allowed {
+            size[c] = 0;
+            for pi in 0..n_pieces {
+                collapsed_area[pi] += extra[pi];
             }
         }
     }
-    let tiles = group.iter().map(|gs| gs.iter().map(|&id| size[id]).collect()).collect();
-    let tiles_thesis = group.iter().map(|gs| gs.iter().map(|&id| thesis[id]).collect()).collect();
-    let collapsed = size.iter().filter(|&&n| n == 0).count();
-    Ok(Sizes { tiles, group, groups: lengths.len(), tiles_thesis, collapsed })
 }
 
 fn seam_name(g: &Garment, a: SegmentRef, b: SegmentRef) -> String {

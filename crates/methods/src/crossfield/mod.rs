@@ -15,22 +15,23 @@
 //! Invariants of the result: the parameterization's pieces are in garment order; every triangle's
 //! pattern points belong to one patch; no face that is not four-sided is mapped (it is reported).
 
-pub mod arrangement;
-pub mod continuation;
-pub mod corners;
-pub mod error;
-pub mod field;
-pub mod line_groups;
-pub mod patch_map;
-pub mod patches;
-pub mod piece_field;
-pub mod separatrix;
-pub mod singularity;
+pub(crate) mod arrangement;
+pub(crate) mod continuation;
+pub(crate) mod corners;
+pub(crate) mod error;
+pub(crate) mod field;
+pub(crate) mod line_groups;
+pub(crate) mod patch_map;
+pub(crate) mod patches;
+pub(crate) mod piece_field;
+pub(crate) mod separatrix;
+pub(crate) mod singularity;
 
+use crate::warning::{MethodWarning, SeamBreak};
 use arrangement::{BoundaryNode, LineInput, build_arrangement};
 use continuation::{AlignmentReport, Line, LineOrigin, align_across_seams, inward_normal};
 use field::{FieldOptions, garment_cross_fields};
-use line_groups::{PieceLayout, SizeRule, edge_length, line_groups};
+use line_groups::{PieceLayout, SizeRule, Sizes, edge_length, line_groups};
 use patches::{NotQuad, patch_of_face};
 use piece_field::{PieceCrossField, StreamEnd};
 use rayon::prelude::*;
@@ -98,7 +99,7 @@ fn other_method(g: GroupName) -> &'static str {
 }
 
 /// Per-piece counts for the report.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PieceReport {
     /// Piece name.
     pub name: String,
@@ -117,7 +118,7 @@ pub struct PieceReport {
 }
 
 /// What the method did.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct CrossfieldReport {
     /// One entry per piece.
     pub pieces: Vec<PieceReport>,
@@ -171,32 +172,7 @@ pub fn crossfield(
     let alignment = align_across_seams(g, &mut lines, &tracer, opts.snap_mm, opts.max_rounds);
     timings.push(("alignment", t0.elapsed().as_secs_f64()));
     let t0 = Instant::now();
-    let mut layouts = Vec::with_capacity(g.pieces.len());
-    let mut pieces = Vec::with_capacity(g.pieces.len());
-    for (pi, piece) in g.pieces.iter().enumerate() {
-        let arrangement = piece_arrangement(g, pi, &fields[pi], &lines);
-        let mut patches = Vec::new();
-        let mut not_quads = Vec::new();
-        for f in 0..arrangement.faces.len() {
-            match patch_of_face(&arrangement, f) {
-                Ok(p) => patches.push(p),
-                Err(n) => not_quads.push(n),
-            }
-        }
-        pieces.push(PieceReport {
-            name: piece.name.clone(),
-            singularities: fields[pi].singularities.len(),
-            separatrices: fields[pi].separatrices.len(),
-            continuations: lines
-                .iter()
-                .filter(|l| l.piece == pi && l.origin != LineOrigin::Separatrix)
-                .count(),
-            patches: patches.len(),
-            not_quads,
-            quads: 0,
-        });
-        layouts.push(PieceLayout { arrangement, patches });
-    }
+    let (layouts, mut pieces) = piece_layouts(g, &fields, &lines);
     timings.push(("patches", t0.elapsed().as_secs_f64()));
     let t0 = Instant::now();
     let sizes = line_groups(g, &layouts, tile_mm, opts.size_rule, opts.collapse_slivers)
@@ -204,56 +180,11 @@ pub fn crossfield(
     let steps = patch_map::edge_steps(&layouts, &sizes, opts.spacing_mm);
     timings.push(("line groups", t0.elapsed().as_secs_f64()));
     let t0 = Instant::now();
-    let mesh_opts = MeshOptions::with_spacing(opts.spacing_mm);
-    let params: Vec<Result<unseam_param::PieceParam, String>> = (0..g.pieces.len())
-        .into_par_iter()
-        .map(|pi| {
-            let seam_segments: Vec<bool> = (0..g.pieces[pi].boundary.len())
-                .map(|segment| g.seam_of(SegmentRef { piece: pi, segment }).is_some())
-                .collect();
-            patch_map::map_piece(
-                &g.pieces[pi],
-                &layouts[pi],
-                &sizes.tiles[pi],
-                &steps[pi],
-                &seam_segments,
-                &mesh_opts,
-            )
-        })
-        .collect();
-    let mut out = Vec::with_capacity(params.len());
-    for (pi, p) in params.into_iter().enumerate() {
-        out.push(
-            p.map_err(|e| LayoutError::Layout(format!("piece '{}': {e}", g.pieces[pi].name)))?,
-        );
-    }
+    let mut out = map_pieces(g, &layouts, &sizes, &steps, opts.spacing_mm)?;
     timings.push(("maps", t0.elapsed().as_secs_f64()));
-    let range = |tiles: &Vec<Vec<u32>>| {
-        let mut side = (f64::INFINITY, 0.0f64);
-        for (pi, l) in layouts.iter().enumerate() {
-            for p in &l.patches {
-                for s in p.sides.iter().filter(|s| !s.is_empty()) {
-                    let e = s[0] / 2;
-                    if tiles[pi][e] > 0 {
-                        let q = edge_length(&l.arrangement, e) / tiles[pi][e] as f64;
-                        side = (side.0.min(q), side.1.max(q));
-                    }
-                }
-            }
-        }
-        side
-    };
-    let (quad_side_mm, quad_side_thesis_mm) = (range(&sizes.tiles), range(&sizes.tiles_thesis));
-    for (pi, l) in layouts.iter().enumerate() {
-        pieces[pi].quads = l
-            .patches
-            .iter()
-            .map(|p| {
-                sizes.tiles[pi][p.sizing_edge(0) / 2] as u64
-                    * sizes.tiles[pi][p.sizing_edge(1) / 2] as u64
-            })
-            .sum();
-    }
+    let (quad_side_mm, quad_side_thesis_mm) =
+        (quad_side_range(&layouts, &sizes.tiles), quad_side_range(&layouts, &sizes.tiles_thesis));
+    count_quads(&mut pieces, &layouts, &sizes);
     let (mirror, folded_seams) = mirror_sides(g, group.name);
     let mut mirrored_pieces = Vec::new();
     for (pi, m) in mirror.iter().enumerate() {
@@ -283,6 +214,107 @@ pub fn crossfield(
             timings_s: timings,
         },
     })
+}
+
+/// Every piece's subdivision by its lines and its four-sided patches, with the per-piece counts
+/// of the report (quads still 0: they need the sizes).
+fn piece_layouts(
+    g: &Garment,
+    fields: &[PieceCrossField],
+    lines: &[Line],
+) -> (Vec<PieceLayout>, Vec<PieceReport>) {
+    let mut layouts = Vec::with_capacity(g.pieces.len());
+    let mut pieces = Vec::with_capacity(g.pieces.len());
+    for (pi, piece) in g.pieces.iter().enumerate() {
+        let arrangement = piece_arrangement(g, pi, &fields[pi], lines);
+        let mut patches = Vec::new();
+        let mut not_quads = Vec::new();
+        for f in 0..arrangement.faces.len() {
+            match patch_of_face(&arrangement, f) {
+                Ok(p) => patches.push(p),
+                Err(n) => not_quads.push(n),
+            }
+        }
+        pieces.push(PieceReport {
+            name: piece.name.clone(),
+            singularities: fields[pi].singularities.len(),
+            separatrices: fields[pi].separatrices.len(),
+            continuations: lines
+                .iter()
+                .filter(|l| l.piece == pi && l.origin != LineOrigin::Separatrix)
+                .count(),
+            patches: patches.len(),
+            not_quads,
+            quads: 0,
+        });
+        layouts.push(PieceLayout { arrangement, patches });
+    }
+    (layouts, pieces)
+}
+
+/// Every piece's patch maps (pieces in parallel), errors naming the piece.
+fn map_pieces(
+    g: &Garment,
+    layouts: &[PieceLayout],
+    sizes: &Sizes,
+    steps: &[Vec<usize>],
+    spacing_mm: f64,
+) -> Result<Vec<unseam_param::PieceParam>, LayoutError> {
+    let mesh_opts = MeshOptions::with_spacing(spacing_mm);
+    let params: Vec<Result<unseam_param::PieceParam, String>> = (0..g.pieces.len())
+        .into_par_iter()
+        .map(|pi| {
+            let seam_segments: Vec<bool> = (0..g.pieces[pi].boundary.len())
+                .map(|segment| g.seam_of(SegmentRef { piece: pi, segment }).is_some())
+                .collect();
+            patch_map::map_piece(
+                &g.pieces[pi],
+                &layouts[pi],
+                &sizes.tiles[pi],
+                &steps[pi],
+                &seam_segments,
+                &mesh_opts,
+            )
+        })
+        .collect();
+    let mut out = Vec::with_capacity(params.len());
+    for (pi, p) in params.into_iter().enumerate() {
+        out.push(
+            p.map_err(|e| LayoutError::Layout(format!("piece '{}': {e}", g.pieces[pi].name)))?,
+        );
+    }
+    Ok(out)
+}
+
+/// Smallest and largest quad side, mm (edge length / its tiles; collapsed edges left out).
+fn quad_side_range(layouts: &[PieceLayout], tiles: &[Vec<u32>]) -> (f64, f64) {
+    let mut side = (f64::INFINITY, 0.0f64);
+    for (pi, l) in layouts.iter().enumerate() {
+        for p in &l.patches {
+            for s in p.sides.iter().filter(|s| !s.is_empty()) {
+                let e = s[0] / 2;
+                if tiles[pi][e] > 0 {
+                    let q = edge_length(&l.arrangement, e) / tiles[pi][e] as f64;
+                    side = (side.0.min(q), side.1.max(q));
+                }
+            }
+        }
+    }
+    side
+}
+
+/// Quads per piece: Σ w·h over its patches.
+fn count_quads(pieces: &mut [PieceReport], layouts: &[PieceLayout], sizes: &Sizes) {
+    for (pi, l) in layouts.iter().enumerate() {
+        pieces[pi].quads = l
+            .patches
+            .iter()
+            .map(|p| {
+                sizes.tiles[pi][p.sizing_edge(0) / 2] as u64
+                    * sizes.tiles[pi][p.sizing_edge(1) / 2] as u64
+            })
+            .sum();
+    }
 }
 
 /// Separatrices of every piece (a singularity-to-singularity separatrix traced from both ends
@@ -478,4 +510,31 @@ fn mirror_piece(p: &mut unseam_param::PieceParam) {
     for t in &mut p.uv {
         *t = t.map(f);
     }
+}
+
+/// What `crossfield` could not do, as warnings: patches not four-sided (per piece), folded
+/// right-to-wrong seams, then seams whose streamline ends stayed unpaired.
+pub(crate) fn warnings(report: &CrossfieldReport, group: GroupName) -> Vec<MethodWarning> {
+    let not_quads = report.pieces.iter().flat_map(|p| {
+        p.not_quads.iter().map(|n| MethodWarning::PatchNotFourSided {
+            piece: p.name.clone(),
+            at: (n.at.x, n.at.y),
+            corners: n.corners,
+        })
+    });
+    let why = if group == GroupName::P4 {
+        SeamBreak::CannotMirror { group }
+    } else {
+        SeamBreak::ConflictingMirrorings
+    };
+    let folded = report
+        .folded_seams
+        .iter()
+        .map(|s| MethodWarning::SeamNotContinuous { seam: s.clone(), why });
+    let unpaired = report
+        .alignment
+        .unmatched
+        .iter()
+        .map(|s| MethodWarning::UnpairedStreamlineEnds { seam: s.clone() });
+    not_quads.chain(folded).chain(unpaired).collect()
 }

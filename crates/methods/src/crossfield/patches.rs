@@ -36,13 +36,15 @@ impl Patch {
 }
 
 /// A face that is not four-sided, for the report.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct NotQuad {
     /// Index of the face in the arrangement.
     pub face: usize,
     /// Its number of corners (the sum of the rounded turns).
     pub corners: i32,
-    /// A point inside it near its first vertex, mm (for messages and pictures).
+    /// A point inside it near its first vertex, mm (for messages and pictures; serialised as
+    /// `[x, y]`).
+    #[serde(serialize_with = "crate::serde_point::xy")]
     pub at: kurbo::Point,
 }
 

@@ -1,6 +1,8 @@
 //! The hand-off types of the cross-field stages (thesis 6.1–6.3): a piece's field on its mesh,
 //! its boundary corners, singularities and traced streamlines. Plain data; the stages that fill
-//! them live in `field`, `singularity` and `separatrix`.
+//! them live in `field`, `singularity` and `separatrix`. [`FieldKind`] is here, not in `field`,
+//! because the diagnostics record which kind a piece's field was computed with: every stage
+//! reads these types and none of them reads a stage.
 //!
 //! Invariants: `z` has one value per mesh vertex; `corners` are in boundary loop order; every
 //! [`StreamEnd::Singularity`]/[`StreamEnd::Corner`] index is valid; a streamline's first and last
@@ -107,11 +109,24 @@ pub struct PieceCrossField {
     pub diagnostics: FieldDiagnostics,
 }
 
+/// Which interpolation fills a piece's interior.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FieldKind {
+    /// Harmonic re z and im z.
+    Harmonic,
+    /// Ginzburg–Landau (eq. 2.11) by the MBO scheme.
+    GinzburgLandau,
+    /// Harmonic angle, z = e^{iφ}, where the boundary winding is 0 (else `Harmonic`).
+    AngleBased,
+    /// `AngleBased` where the winding is 0, else `Harmonic`.
+    Auto,
+}
+
 /// What the cross-field stages of one piece decided and where they fell back.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct FieldDiagnostics {
     /// The field actually computed (`Auto` resolved to a concrete kind).
-    pub kind: Option<super::field::FieldKind>,
+    pub kind: Option<FieldKind>,
     /// Winding number of z around the piece boundary: 4 − Σ corner valences.
     pub boundary_winding: i32,
     /// Singularities whose separatrix directions did not come out of eq. 6.7 with the expected

@@ -85,6 +85,7 @@ impl Ldlt {
     }
 
     /// Number of dropped (zero) pivots.
+    #[cfg(test)]
     pub fn null_dim(&self) -> usize {
         self.d.iter().filter(|&&d| d == 0.0).count()
     }

@@ -125,10 +125,3 @@ pub fn sync_rotations(
         seconds: start.elapsed().as_secs_f64(),
     }
 }
-
-/// The residual of one edge, wrapped to (−45°, 45°], radians.
-pub fn residual(e: &RotationEdge, theta: &[f64]) -> f64 {
-    let sigma = if e.reflect { -1.0 } else { 1.0 };
-    let r = theta[e.a] - sigma * theta[e.b] + e.beta;
-    r - (r / FRAC_PI_2).round() * FRAC_PI_2
-}

@@ -277,7 +277,17 @@ fn relax_region(
     tile_mm: f64,
     budget: usize,
 ) -> (usize, usize, usize, usize) {
-    let mut local = vec![usize::MAX; x.len()];
+    let (local, global) = free_numbering(free);
+    let terms = region_terms(pieces, x, &local, tile_mm);
+    let y = global.iter().flat_map(|&i| [x[i].x, x[i].y]).collect();
+    let region = Region { pieces, terms: &terms, global: &global };
+    let (outer, iterations) = region.descend(x, y, budget);
+    (outer, iterations, global.len(), terms.len())
+}
+
+/// The free unknowns numbered densely: `local[i]` (`usize::MAX` if not free) and its inverse.
+fn free_numbering(free: &[bool]) -> (Vec<usize>, Vec<usize>) {
+    let mut local = vec![usize::MAX; free.len()];
     let mut global = Vec::new();
     for (i, &f) in free.iter().enumerate() {
         if f {
@@ -285,6 +295,17 @@ fn relax_region(
             global.push(i);
         }
     }
+    (local, global)
+}
+
+/// One energy term per triangle touching a free unknown, weights normalised to sum 1; other
+/// unknowns enter as fixed corners at their current positions.
+fn region_terms(
+    pieces: &[UntanglePiece<'_>],
+    x: &[Point],
+    local: &[usize],
+    tile_mm: f64,
+) -> Vec<Term> {
     let mut terms = Vec::new();
     for p in pieces {
         for t in &p.mesh.triangles {
@@ -316,60 +337,77 @@ fn relax_region(
     for t in terms.iter_mut() {
         t.weight /= total;
     }
-    let mut y: Vec<f64> = global.iter().flat_map(|&i| [x[i].x, x[i].y]).collect();
-    let y0 = y.clone();
-    let start_folds = fold_count(pieces, x).0;
-    let write = |y: &[f64], x: &mut [Point]| {
-        for (l, &i) in global.iter().enumerate() {
+    terms
+}
+
+/// The region being relaxed: its terms and which unknown each free variable is.
+struct Region<'a> {
+    pieces: &'a [UntanglePiece<'a>],
+    terms: &'a [Term],
+    global: &'a [usize],
+}
+
+impl Region<'_> {
+    fn write(&self, y: &[f64], x: &mut [Point]) {
+        for (l, &i) in self.global.iter().enumerate() {
             x[i] = Point::new(y[2 * l], y[2 * l + 1]);
         }
-    };
-    let mut grad = vec![0.0; y.len()];
-    let (_, dmin0) = energy(&terms, &y, &mut grad, 1.0);
-    let mut eps = (1e-12 + 0.04 * dmin0.min(0.0).powi(2)).sqrt().min(MAX_START_EPS);
-    let (mut outer, mut iterations, mut polish) = (0, 0, 0);
-    if terms.is_empty() {
-        return (0, 0, global.len(), 0);
     }
-    let mut best: Option<(usize, Vec<f64>)> = None;
-    while outer < OUTER_ROUNDS && iterations < budget {
-        outer += 1;
-        let (e_prev, _) = energy(&terms, &y, &mut grad, eps);
-        let run = minimize(
-            &mut y,
-            |y, g| energy(&terms, y, g, eps).0,
-            LbfgsOptions {
-                max_iterations: 300.min(budget - iterations),
-                relative_decrease: 1e-10,
-                ..Default::default()
-            },
-        );
-        iterations += run.iterations;
-        let (e, dmin) = energy(&terms, &y, &mut grad, eps);
-        write(&y, x);
-        let folds = fold_count(pieces, x).0;
-        if best.as_ref().is_none_or(|b| folds <= b.0) {
-            best = Some((folds, y.clone()));
+
+    /// L-BFGS rounds with ε decreasing (Garanzha et al.'s rule) from the free values `y`, until
+    /// fold-free and converged or out of budget; `x` gets the iterate with the fewest folds if
+    /// that beats the start, else the start. Returns (ε rounds, iterations).
+    fn descend(&self, x: &mut [Point], mut y: Vec<f64>, budget: usize) -> (usize, usize) {
+        let terms = self.terms;
+        let y0 = y.clone();
+        let start_folds = fold_count(self.pieces, x).0;
+        let mut grad = vec![0.0; y.len()];
+        let (_, dmin0) = energy(terms, &y, &mut grad, 1.0);
+        let mut eps = (1e-12 + 0.04 * dmin0.min(0.0).powi(2)).sqrt().min(MAX_START_EPS);
+        let (mut outer, mut iterations, mut polish) = (0, 0, 0);
+        if terms.is_empty() {
+            return (0, 0);
         }
-        if dmin > 0.0 && folds == 0 {
-            polish += 1;
-            if polish > POLISH_ROUNDS || (e_prev - e).abs() <= 1e-5 * e.abs() {
-                break;
+        let mut best: Option<(usize, Vec<f64>)> = None;
+        while outer < OUTER_ROUNDS && iterations < budget {
+            outer += 1;
+            let (e_prev, _) = energy(terms, &y, &mut grad, eps);
+            let run = minimize(
+                &mut y,
+                |y, g| energy(terms, y, g, eps).0,
+                LbfgsOptions {
+                    max_iterations: 300.min(budget - iterations),
+                    relative_decrease: 1e-10,
+                    ..Default::default()
+                },
+            );
+            iterations += run.iterations;
+            let (e, dmin) = energy(terms, &y, &mut grad, eps);
+            self.write(&y, x);
+            let folds = fold_count(self.pieces, x).0;
+            if best.as_ref().is_none_or(|b| folds <= b.0) {
+                best = Some((folds, y.clone()));
+            }
+            if dmin > 0.0 && folds == 0 {
+                polish += 1;
+                if polish > POLISH_ROUNDS || (e_prev - e).abs() <= 1e-5 * e.abs() {
+                    break;
+                }
+            }
+            let sigma = (1.0 - e / e_prev).max(0.1);
+            let mu = (1.0 - sigma) * chi(dmin, eps);
+            let rule = if dmin < mu { 2.0 * (mu * (mu - dmin)).sqrt() } else { 1e-10 };
+            eps = rule.min(EPS_DECAY * eps);
+        }
+        if let Some((folds, b)) = best {
+            if folds < start_folds {
+                self.write(&b, x);
+            } else {
+                self.write(&y0, x);
             }
         }
-        let sigma = (1.0 - e / e_prev).max(0.1);
-        let mu = (1.0 - sigma) * chi(dmin, eps);
-        let rule = if dmin < mu { 2.0 * (mu * (mu - dmin)).sqrt() } else { 1e-10 };
-        eps = rule.min(EPS_DECAY * eps);
+        (outer, iterations)
     }
-    if let Some((folds, b)) = best {
-        if folds < start_folds {
-            write(&b, x);
-        } else {
-            write(&y0, x);
-        }
-    }
-    (outer, iterations, global.len(), terms.len())
 }
 
 #[cfg(test)]
