@@ -1,13 +1,32 @@
-//! `unseam check OUTDIR`: recompute every quality metric of a run folder from its
+//! `unseam check OUTDIR`: verify a run folder and recompute every quality metric from its
 //! `garment.unseam.json` and `parameterization.json` alone, print them as a table, and exit 1
-//! when a seam's C0 max exceeds `--max-seam-mm`. With `--write-report` it also rewrites the
-//! report files (keeping the timings, warnings and settings of an existing `report.json`).
+//! when the folder was tampered with or a seam's C0 max exceeds `--max-seam-mm`.
+//!
+//! What is checked, in order (`docs/parameterization.md`, "What `unseam check` verifies"):
+//! 1. `manifest.json` (written last by `unseam run`, `docs/output.md`): every file listed is
+//!    there with its size and SHA-256, and no other file is — a missing, extra or changed file
+//!    is named;
+//! 2. the run's integrity (`unseam_metrics::integrity`): every piece once, coverage, boundary
+//!    fidelity, orientation, a plausible `tile_mm` and dpi (`job.toml`, which must also agree
+//!    with the parameterization's `tile_mm`);
+//! 3. the seams, the cuts inside pieces and the smeared area, as measured by the metrics.
+//!
+//! Exit 0: all pass; 1: something failed (each named on a `FAIL:` line); 2: a file cannot be
+//! read or understood (malformed JSON, `NaN`, a truncated file: the message names the file and
+//! the field). With `--write-report` it also rewrites the report files (keeping the timings,
+//! warnings and settings of an existing `report.json`) under the folder's lock and records them
+//! in the manifest.
 
+use crate::pipeline::job::Job;
 use anyhow::{Context, Result, bail};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use unseam_metrics::{Report, RunInfo, evaluate, metrics_table, report_files};
-use unseam_wallpaper::Tile;
+use unseam_garment::Garment;
+use unseam_io::{FolderLock, MANIFEST_NAME, Manifest};
+use unseam_metrics::integrity::check_integrity;
+use unseam_metrics::{Metrics, Report, RunInfo, evaluate, metrics_table, report_files};
+use unseam_param::{ParamIoError, Parameterization};
+use unseam_wallpaper::{Group, Tile};
 
 /// Largest share of the garment's area whose print may be smeared along a line (degenerate
 /// triangles, e.g. crossfield's collapsed slivers) before `check` fails.
@@ -35,75 +54,145 @@ pub fn run(args: Args) -> Result<ExitCode> {
     if args.max_seam_mm.is_nan() || args.max_seam_mm < 0.0 {
         bail!("--max-seam-mm must be a number ≥ 0, got {}", args.max_seam_mm);
     }
-    let garment_path = args.outdir.join("garment.unseam.json");
-    let param_path = args.outdir.join("parameterization.json");
-    let loaded = unseam_garment::load_garment(&garment_path).with_context(|| {
-        format!("cannot check {}: the run folder needs its garment", args.outdir.display())
+    let dir = &args.outdir;
+    require_folder(dir)?;
+    let mut failures = verify_manifest(dir)?;
+    let garment = unseam_garment::load_garment(&dir.join("garment.unseam.json"))
+        .with_context(|| {
+            format!("cannot check {}: the run folder needs its garment", dir.display())
+        })?
+        .garment;
+    let param = read_parameterization(&dir.join("parameterization.json"))?;
+    let (dpi, job_failures) = job_dpi(dir, &param)?;
+    failures.extend(job_failures);
+    let group = param.group().map_err(|e| {
+        anyhow::anyhow!(
+            "{}: field `group`/`lattice`: {e}",
+            dir.join("parameterization.json").display()
+        )
     })?;
-    let garment = loaded.garment;
-    let param = unseam_param::read_parameterization(&param_path)?;
-    let group = param.group().map_err(|e| anyhow::anyhow!("{}: {e}", param_path.display()))?;
     let metrics = evaluate(&garment, &param, &group);
     print!("{}", metrics_table(&metrics, args.max_seam_mm));
+    failures.extend(check_integrity(&garment, &param, &metrics, dpi).iter().map(|v| v.to_string()));
 
     if args.write_report {
-        let spec = args.tile.clone().unwrap_or_else(|| format!("builtin:{}", group.name));
-        let tile = Tile::from_spec(&spec, &group).with_context(|| format!("tile '{spec}'"))?;
-        // The strips show the print as sewn only if the tile has the run's symmetry; refuse one
-        // that does not, as `unseam run` does.
-        unseam_wallpaper::verify_tile(&tile, &group).map_err(|e| anyhow::anyhow!("{e}"))?;
-        // Keep what only the run knew (timings, warnings, settings).
-        let run = std::fs::read_to_string(args.outdir.join("report.json"))
-            .ok()
-            .and_then(|t| serde_json::from_str::<Report>(&t).ok())
-            .map(|r| RunInfo { timings_s: r.timings_s, warnings: r.warnings, settings: r.settings })
-            .unwrap_or_default();
-        for (rel, bytes) in report_files(&garment, &param, &group, &tile, &metrics, &run) {
-            crate::atomic::write_atomic(&args.outdir.join(rel), &bytes)?;
-        }
-        println!("wrote {}", args.outdir.join("report.html").display());
+        write_report(&args, &garment, &param, &group, &metrics)?;
     }
-
+    for f in &failures {
+        println!("FAIL: {f}");
+    }
     if !metrics.problems.is_empty() {
         bail!(
             "{} could not be measured completely ({} problems, listed above)",
-            args.outdir.display(),
+            dir.display(),
             metrics.problems.len()
         );
     }
-    let over: Vec<&str> = metrics.seams_over(args.max_seam_mm).map(|s| s.name.as_str()).collect();
+    let print_ok = judge_print(&metrics, args.max_seam_mm);
+    if failures.is_empty() && print_ok {
+        println!("ok: every seam within {} mm; every file as the run wrote it", args.max_seam_mm);
+        Ok(ExitCode::SUCCESS)
+    } else {
+        Ok(ExitCode::from(1))
+    }
+}
+
+/// The folder must exist; if it does not but an interrupted run's swap left the previous run
+/// beside it, say where (the next `unseam run -o OUTDIR` puts it back).
+fn require_folder(dir: &Path) -> Result<()> {
+    if dir.is_dir() {
+        return Ok(());
+    }
+    if let Some((old, _)) = unseam_io::leftovers(dir).into_iter().find(|(_, old)| *old) {
+        bail!(
+            "{} does not exist: a run replacing it was interrupted, and the previous complete \
+             run is in {}; the next `unseam run -o {}` puts it back",
+            dir.display(),
+            old.display(),
+            dir.display()
+        );
+    }
+    bail!("cannot check {}: no such folder", dir.display());
+}
+
+/// Rule 1 of the module doc: every difference between the folder and its manifest, as text.
+/// Err (exit 2): the manifest is malformed or the folder cannot be read.
+fn verify_manifest(dir: &Path) -> Result<Vec<String>> {
+    match Manifest::read(dir)? {
+        Some(m) => Ok(m.verify(dir)?.iter().map(|f| f.to_string()).collect()),
+        None => Ok(vec![format!(
+            "{MANIFEST_NAME}: missing, so the files cannot be verified — the folder is not a \
+             complete run of `unseam run` (interrupted, edited, or made by hand); run it again"
+        )]),
+    }
+}
+
+/// `parameterization.json`, with a JSON syntax error (a `NaN`, a truncated file) located by
+/// field.
+fn read_parameterization(path: &Path) -> Result<Parameterization> {
+    match unseam_param::read_parameterization(path) {
+        Ok(p) => Ok(p),
+        Err(ParamIoError::Json { path: name, line, column, message }) => {
+            let text = std::fs::read_to_string(path).unwrap_or_default();
+            let field = unseam_io::json_path_at(&text, line, column);
+            bail!(
+                "{name}: field `{field}`: {message} (a number that is not finite, or a cut-off file?)"
+            )
+        }
+        Err(e) => Err(e.into()),
+    }
+}
+
+/// The run's dpi from `job.toml` (`None` without one) and what disagrees with the
+/// parameterization. Err (exit 2): `job.toml` is not a valid job file.
+fn job_dpi(dir: &Path, param: &Parameterization) -> Result<(Option<f64>, Vec<String>)> {
+    let path = dir.join("job.toml");
+    if !path.is_file() {
+        return Ok((None, Vec::new()));
+    }
+    let job = Job::read(&path)?;
+    let mut failures = Vec::new();
+    // job.toml keeps the number as given; the parameterization the same f64.
+    if job.tile_mm.to_bits() != param.tile_mm.to_bits() {
+        failures.push(format!(
+            "job.toml has tile_mm {} but parameterization.json {}: the files are not of one run",
+            job.tile_mm, param.tile_mm
+        ));
+    }
+    Ok((Some(job.dpi), failures))
+}
+
+/// Rule 3: seams, cuts and smeared area; prints a `FAIL:` line per failure. True when all pass.
+fn judge_print(metrics: &Metrics, max_seam_mm: f64) -> bool {
+    let over: Vec<&str> = metrics.seams_over(max_seam_mm).map(|s| s.name.as_str()).collect();
     // A cut inside a piece (a patch or tile boundary) is held to the same limit as a seam.
     let cut: Vec<&str> = metrics
         .pieces
         .iter()
-        .filter(|p| p.cut_c0_max_mm.is_nan() || p.cut_c0_max_mm > args.max_seam_mm)
+        .filter(|p| p.cut_c0_max_mm.is_nan() || p.cut_c0_max_mm > max_seam_mm)
         .map(|p| p.name.as_str())
         .collect();
     let smeared = metrics.overall.degenerate_area_fraction;
-    let mut failed = false;
     if !over.is_empty() {
-        failed = true;
         println!(
             "FAIL: {} of {} seams exceed {} mm or fold the print back (worst {:.3} mm): {}",
             over.len(),
             metrics.seams.len(),
-            args.max_seam_mm,
+            max_seam_mm,
             metrics.overall.c0_max_mm,
             over.join(", ")
         );
     }
     if !cut.is_empty() {
-        failed = true;
         println!(
             "FAIL: the print breaks by more than {} mm inside {} piece(s) (worst {:.3} mm): {}",
-            args.max_seam_mm,
+            max_seam_mm,
             cut.len(),
             metrics.overall.cut_c0_max_mm,
             cut.join(", ")
         );
     }
     if smeared > MAX_SMEARED_AREA {
-        failed = true;
         println!(
             "FAIL: the print is smeared along a line on {:.1} % of the garment's area (limit {:.0} %): \
              the tile is too large for the pieces; use a smaller --tile-mm",
@@ -111,10 +200,39 @@ pub fn run(args: Args) -> Result<ExitCode> {
             100.0 * MAX_SMEARED_AREA
         );
     }
-    if failed {
-        Ok(ExitCode::from(1))
-    } else {
-        println!("ok: every seam within {} mm", args.max_seam_mm);
-        Ok(ExitCode::SUCCESS)
+    over.is_empty() && cut.is_empty() && smeared <= MAX_SMEARED_AREA
+}
+
+/// `--write-report`: the report files, written under the folder's lock and recorded in its
+/// manifest (when it has one).
+fn write_report(
+    args: &Args,
+    garment: &Garment,
+    param: &Parameterization,
+    group: &Group,
+    metrics: &Metrics,
+) -> Result<()> {
+    let spec = args.tile.clone().unwrap_or_else(|| format!("builtin:{}", group.name));
+    let tile = Tile::from_spec(&spec, group).with_context(|| format!("tile '{spec}'"))?;
+    // The strips show the print as sewn only if the tile has the run's symmetry; refuse one
+    // that does not, as `unseam run` does.
+    unseam_wallpaper::verify_tile(&tile, group).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let (_lock, stale) = FolderLock::of_folder(&args.outdir)?;
+    if let Some(s) = stale {
+        eprintln!("note: {s}");
     }
+    // Keep what only the run knew (timings, warnings, settings).
+    let run = std::fs::read_to_string(args.outdir.join("report.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<Report>(&t).ok())
+        .map(|r| RunInfo { timings_s: r.timings_s, warnings: r.warnings, settings: r.settings })
+        .unwrap_or_default();
+    let mut written = Vec::new();
+    for (rel, bytes) in report_files(garment, param, group, &tile, metrics, &run) {
+        crate::atomic::write_atomic(&args.outdir.join(&rel), &bytes)?;
+        written.push(rel);
+    }
+    Manifest::update_in(&args.outdir, &written)?;
+    println!("wrote {}", args.outdir.join("report.html").display());
+    Ok(())
 }

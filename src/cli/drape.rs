@@ -2,6 +2,11 @@
 //! them settle on the body proxy, and write `garment3d.glb`, `drape.png`, `drape.json` and
 //! `drape.html` into the same folder (see `docs/drape.md`). The work is the drape crate's; this
 //! file parses the flags, shows a progress bar on a terminal and writes the files atomically.
+//!
+//! The run folder stays consistent (`docs/output.md`): the folder's lock is held from reading
+//! to writing, so no run replaces it meanwhile, and the new files (also Blender's, with
+//! `--blender`) are added to its `manifest.json`, rewritten atomically, so `unseam check` still
+//! verifies every file.
 
 use crate::atomic::write_atomic;
 use crate::pipeline::progress::Stages;
@@ -68,6 +73,16 @@ impl Settings {
 
 /// Drape the run folder `dir` and write the four files into it; prints the summary.
 pub fn drape_into(dir: &Path, settings: &Settings, quiet: bool, blender: bool) -> Result<()> {
+    // A missing folder is the drape crate's error to name; there is nothing to lock.
+    let _lock = if dir.is_dir() {
+        let (lock, stale) = unseam_io::FolderLock::of_folder(dir)?;
+        if let Some(s) = stale {
+            eprintln!("note: {s}");
+        }
+        Some(lock)
+    } else {
+        None
+    };
     let opts = settings.options();
     let stages = Stages::new(quiet);
     let stage = stages.start("drape", opts.solver.frames());
@@ -84,21 +99,31 @@ pub fn drape_into(dir: &Path, settings: &Settings, quiet: bool, blender: bool) -
         unseam_drape::viewer::drape_html(&drape.glb, &title).as_bytes(),
     )?;
     write_atomic(&dir.join("drape.json"), drape.report.to_json().as_bytes())?;
+    record(dir, &["garment3d.glb", "drape.png", "drape.html", "drape.json"])?;
     println!("{}", drape.report.summary());
     for line in drape.report.warning_lines() {
         println!("{line}");
     }
     println!("wrote garment3d.glb, drape.png, drape.html and drape.json into {}", dir.display());
     if blender {
-        match unseam_drape::blender::run_blender(&drape.start, dir)
-            .map_err(|e| anyhow::anyhow!("{e}"))?
-        {
+        use unseam_drape::blender::{BLEND_NAME, LOG_NAME, RENDER_NAME, SCRIPT_NAME};
+        let outcome = unseam_drape::blender::run_blender(&drape.start, dir);
+        // Whatever Blender did, the files it left are the run folder's now.
+        record(dir, &[SCRIPT_NAME, LOG_NAME, BLEND_NAME, RENDER_NAME])?;
+        match outcome.map_err(|e| anyhow::anyhow!("{e}"))? {
             BlenderOutcome::Ran { script, output } => {
                 println!("Blender ran {}: wrote {}", script.display(), output.display());
             }
             BlenderOutcome::NotInstalled { message, .. } => println!("{message}"),
         }
     }
+    Ok(())
+}
+
+/// Add `names` (files in `dir`, dropped where absent) to the folder's manifest, if it has one.
+fn record(dir: &Path, names: &[&str]) -> Result<()> {
+    let rels: Vec<PathBuf> = names.iter().map(PathBuf::from).collect();
+    unseam_io::Manifest::update_in(dir, &rels)?;
     Ok(())
 }
 

@@ -1,6 +1,8 @@
 //! The pipeline of `unseam run`: load the garment → load and check the tile → run the method →
 //! the Parameterization → render (pieces, layout, meshes, preview) + metrics → write every file
-//! atomically into OUTDIR → a short human summary. Each stage is timed into `report.json`.
+//! into a staging folder beside OUTDIR, which replaces OUTDIR in one step when complete
+//! (`unseam_io::StagedFolder`: lock, manifest, swap) → a short human summary. Each stage is timed
+//! into `report.json`.
 
 pub mod inputs;
 pub mod job;
@@ -47,10 +49,16 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
             out_dir.display()
         );
     }
+    outputs::refuse_inputs_inside(out_dir, &inputs::input_paths(job, job_file))?;
+    let (staged, notes) = unseam_io::StagedFolder::begin(out_dir)?;
+    for n in notes {
+        eprintln!("note: {n}");
+    }
     let marks: unseam_render::Marks = job.marks.parse().map_err(|e: String| anyhow::anyhow!(e))?;
     let mut stages = progress::Stages::new(quiet);
     let s = stages.start("garment", 0);
     let loaded = inputs::garment(job)?;
+    outputs::check_file_names(&loaded.garment)?;
     stages.finish(s);
     let s = stages.start("tile", 0);
     let (group, tile, tile_warnings) = inputs::group_and_tile(job)?;
@@ -80,11 +88,12 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
         group: &group,
         tile: &tile,
         marks,
-        out_dir,
-        inputs: inputs::input_paths(job, job_file),
+        out_dir: staged.dir(),
         warnings,
     };
     let written = outputs::write_all(&ctx, &mut stages)?;
+    let warnings = ctx.warnings;
+    staged.commit(&written.manifest)?;
     Ok(Summary {
         out_dir: out_dir.to_path_buf(),
         method: method_name,
@@ -94,7 +103,7 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
         fabric_width_mm: written.layout.fabric_width_mm,
         files: written.files,
         metrics_line: written.metrics_line,
-        warnings: ctx.warnings,
+        warnings,
         seconds: t0.elapsed().as_secs_f64(),
     })
 }

@@ -1,9 +1,14 @@
-//! Everything `unseam run` writes into OUTDIR, each file atomically:
-//! `pieces/<name>.png` (print DPI, pHYs, sRGB, allowance, marks), `layout.pdf` + `layout.png`,
-//! `garment.obj` + `garment.mtl`, `garment.glb`, `preview.png`, `parameterization.json`,
-//! `garment.unseam.json`, `job.toml`, and the metrics engineer's `report.json` + `report.html`
-//! (with strips and heat maps). Only these names are written; nothing is deleted, and a name that
-//! resolves to one of the run's inputs is refused.
+//! Everything `unseam run` writes into its staging folder (see `unseam_io::StagedFolder`, which
+//! swaps it into OUTDIR when complete), each file atomically and recorded with its SHA-256 in
+//! the run's [`Manifest`]: `pieces/<name>.png` (print DPI, pHYs, sRGB, allowance, marks),
+//! `layout.pdf` + `layout.png`, `garment.obj` + `garment.mtl`, `garment.glb`, `preview.png`,
+//! `parameterization.json`, `garment.unseam.json`, `job.toml`, and the metrics engineer's
+//! `report.json` + `report.html` (with strips and heat maps); `manifest.json` comes last, written
+//! by the commit.
+//!
+//! Checked before any work ([`refuse_inputs_inside`], [`check_file_names`]): no input of the run
+//! lies inside OUTDIR (the run replaces the folder whole), and every file name fits the file
+//! system (at most 255 bytes per name).
 
 use super::job::Job;
 use super::progress::Stages;
@@ -11,7 +16,9 @@ use crate::atomic::write_atomic;
 use anyhow::{Context as _, Result, bail};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 use unseam_garment::Garment;
+use unseam_io::Manifest;
 use unseam_param::Parameterization;
 use unseam_render as render;
 use unseam_wallpaper::{Group, Tile};
@@ -20,6 +27,59 @@ use unseam_wallpaper::{Group, Tile};
 pub const LAYOUT_GAP_MM: f64 = 5.0;
 /// Longest side of a glTF texture, px.
 pub const TEXTURE_MAX_PX: f64 = 1024.0;
+/// Longest file name most file systems take, bytes.
+pub const MAX_FILE_NAME_BYTES: usize = 255;
+
+/// Refuse a run one of whose inputs (`inputs`: canonical paths) lies inside the output folder:
+/// the run replaces that folder whole, so the input would be deleted (or, as `job.toml`,
+/// replaced) by the run that reads it.
+pub fn refuse_inputs_inside(out_dir: &Path, inputs: &[PathBuf]) -> Result<()> {
+    let Ok(out) = std::fs::canonicalize(out_dir) else { return Ok(()) };
+    if let Some(inside) = inputs.iter().find(|p| p.starts_with(&out)) {
+        bail!(
+            "{} is inside the output folder {}, which the run replaces whole; move it out or \
+             choose another output folder (-o)",
+            inside.display(),
+            out_dir.display()
+        );
+    }
+    Ok(())
+}
+
+/// Refuse a garment whose output file names (piece images, heat maps, seam strips) are longer
+/// than a file system takes, naming the piece or seam.
+pub fn check_file_names(garment: &Garment) -> Result<()> {
+    let too_long = |rel: &Path| rel.file_name().is_some_and(|n| n.len() > MAX_FILE_NAME_BYTES);
+    let stems = render::file_stems(garment.pieces.iter().map(|p| p.name.as_str()));
+    for (piece, stem) in garment.pieces.iter().zip(&stems) {
+        let files = [
+            Path::new("pieces").join(format!("{stem}.png")),
+            unseam_metrics::report::heat_map_path(&piece.name),
+        ];
+        if files.iter().any(|f| too_long(f)) {
+            bail!(
+                "piece '{:.40}…' has a name of {} bytes; its files would exceed the {} bytes a \
+                 file name may have (keep piece names under {} bytes)",
+                piece.name,
+                piece.name.len(),
+                MAX_FILE_NAME_BYTES,
+                MAX_FILE_NAME_BYTES - 4
+            );
+        }
+    }
+    for seam in &garment.seams {
+        let name = format!("{}~{}", garment.segment_name(seam.a), garment.segment_name(seam.b));
+        if too_long(&unseam_metrics::report::strip_path(&name)) {
+            bail!(
+                "seam '{name:.60}…' has a name of {} bytes; its strip's file name would exceed \
+                 the {MAX_FILE_NAME_BYTES} bytes a file name may have (shorten the piece or \
+                 segment names)",
+                name.len()
+            );
+        }
+    }
+    Ok(())
+}
 
 /// What the outputs stage needs.
 pub struct Context<'a> {
@@ -35,10 +95,8 @@ pub struct Context<'a> {
     pub tile: &'a Tile,
     /// Marks overlay.
     pub marks: render::Marks,
-    /// Output folder.
+    /// Folder to write into (the run's staging folder).
     pub out_dir: &'a Path,
-    /// Canonical paths of the inputs (never overwritten).
-    pub inputs: Vec<PathBuf>,
     /// Warnings so far.
     pub warnings: Vec<String>,
 }
@@ -51,29 +109,24 @@ pub struct Written {
     pub files: Vec<PathBuf>,
     /// Metrics headline.
     pub metrics_line: String,
+    /// Every file written, with its size and hash.
+    pub manifest: Manifest,
 }
 
+/// Writes into the folder and records each file in the manifest.
 struct Out<'a> {
     dir: &'a Path,
-    inputs: &'a [PathBuf],
+    manifest: Mutex<Manifest>,
 }
 
 impl Out<'_> {
-    fn check(&self, rel: &Path) -> Result<PathBuf> {
-        let path = self.dir.join(rel);
-        if let Ok(c) = std::fs::canonicalize(&path) {
-            if self.inputs.contains(&c) {
-                bail!(
-                    "{} is one of this run's inputs; choose another output folder (-o)",
-                    path.display()
-                );
-            }
-        }
-        Ok(path)
-    }
     fn put(&self, rel: impl AsRef<Path>, bytes: &[u8]) -> Result<PathBuf> {
         let rel = rel.as_ref();
-        write_atomic(&self.check(rel)?, bytes)?;
+        write_atomic(&self.dir.join(rel), bytes)?;
+        self.manifest
+            .lock()
+            .map_err(|_| anyhow::anyhow!("a writer thread failed"))?
+            .insert(rel, bytes)?;
         Ok(rel.to_path_buf())
     }
 }
@@ -101,7 +154,7 @@ type StageFiles = Result<(Vec<PathBuf>, Vec<(String, f64)>)>;
 /// holds the timings.
 pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
     let job = ctx.job;
-    let out = Out { dir: ctx.out_dir, inputs: &ctx.inputs };
+    let out = Out { dir: ctx.out_dir, manifest: Mutex::new(Manifest::new()) };
     let opts = render::RasterOptions {
         dpi: job.dpi,
         allowance_mm: job.allowance_mm,
@@ -115,12 +168,6 @@ pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
         .map(|p| (p.name.clone(), p.frame.width_mm(), p.frame.height_mm()))
         .collect();
     let layout = render::pack(&boxes, job.fabric_width_mm, LAYOUT_GAP_MM)?;
-    for rel in ["layout.pdf", "garment.unseam.json", "parameterization.json", "job.toml"] {
-        out.check(Path::new(rel))?;
-    }
-    for stem in &stems {
-        out.check(&Path::new("pieces").join(format!("{stem}.png")))?;
-    }
     stages.finish(s);
 
     let plan = Plan { ctx, out, opts, prepared, stems, layout };
@@ -169,7 +216,9 @@ pub fn write_all(ctx: &Context, stages: &mut Stages) -> Result<Written> {
         files.push(plan.out.put(&rel, &bytes)?);
     }
     stages.finish(s);
-    Ok(Written { layout: plan.layout, files, metrics_line })
+    let manifest =
+        plan.out.manifest.into_inner().map_err(|_| anyhow::anyhow!("a writer thread failed"))?;
+    Ok(Written { layout: plan.layout, files, metrics_line, manifest })
 }
 
 /// `pieces/<name>.png` at print resolution, then `layout.pdf` from the same rows.

@@ -3,6 +3,7 @@
 mod drape;
 mod garment;
 mod golden;
+mod integrity;
 mod mesh;
 mod metrics;
 mod run;

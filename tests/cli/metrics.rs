@@ -23,6 +23,10 @@ fn naive_run_folder(name: &str, test: &str) -> (PathBuf, Vec<String>, Vec<String
     };
     write(&dir.join("garment.unseam.json"), unseam_garment::write_native(&garment));
     write(&dir.join("parameterization.json"), unseam_param::write_parameterization_json(&param));
+    // As a run would: the manifest, written last, that `unseam check` verifies.
+    unseam_io::Manifest::of_folder(&dir)
+        .and_then(|m| m.write(&dir))
+        .unwrap_or_else(|e| panic!("{e}"));
     let seams = garment
         .seams
         .iter()

@@ -246,14 +246,10 @@ fn validate(garment: &SewnGarment) -> Result<(), String> {
     Ok(())
 }
 
-/// Write `bytes` to `path` through a temporary file in the same folder and a rename.
+/// The workspace's one atomic write ([`unseam_io::write_atomic`]), its error as this module's
+/// text.
 fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = path.with_file_name(format!("{name}.tmp-{}", std::process::id()));
-    std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path)).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        format!("cannot write {}: {e}", path.display())
-    })
+    unseam_io::write_atomic(path, bytes).map_err(|e| e.to_string())
 }
 
 fn is_executable(path: &Path) -> bool {

@@ -235,8 +235,7 @@ fn draw_piece(
     }
 }
 
+/// The workspace's one atomic write ([`unseam_io::write_atomic`]), its error as text.
 fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    let tmp = path.with_extension("png.tmp");
-    std::fs::write(&tmp, bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))
+    unseam_io::write_atomic(path, bytes).map_err(|e| e.to_string())
 }

@@ -15,6 +15,7 @@ mod cuts;
 mod distortion;
 mod fidelity;
 mod grid;
+pub mod integrity;
 mod locate;
 mod metrics;
 pub mod report;
