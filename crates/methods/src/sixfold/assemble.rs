@@ -8,13 +8,14 @@
 
 use super::boundary_edges::{BoundaryEdge, curve_samples, tangent_at};
 use super::curved_boundary::{PatchError, SideSamples, harmonic_patch};
+use super::error::SixfoldError;
+use super::options::SixfoldOptions;
 use super::seam_grading::{Alignment, seam_alignment, stagger_second_row};
 use super::short_edges::split_short_boundary_edges;
 use super::smoothing::smooth;
 use super::triangle_tiles::{
     LATTICE_TRIANGLE, barycentric, interpolate, lattice_corners, triangle_jacobian,
 };
-use super::{SixfoldError, SixfoldOptions};
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 use std::collections::HashMap;
 use unseam_garment::{Garment, SegmentRef};
