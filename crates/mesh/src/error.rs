@@ -56,6 +56,9 @@ pub enum MeshError {
         /// What the triangulator said.
         reason: String,
     },
+    /// A polygon handed to [`refine_polygon`](crate::refine_polygon) is not simple.
+    #[error("the polygon is not simple: {0}")]
+    PolygonNotSimple(String),
     /// A triangle of a mesh handed to the Laplacian has zero or non-finite area.
     #[error(
         "triangle {triangle} ({a}, {b}, {c}) is degenerate (area {area}); the mesh cannot carry a Laplacian"
@@ -94,6 +97,31 @@ pub enum MeshError {
     /// A fixed value is not finite.
     #[error("the value fixed at vertex {0} is not finite")]
     NonFiniteValue(u32),
+    /// A role names an unknown that does not exist.
+    #[error("unknown {index} is out of range (the system has {len} unknowns)")]
+    UnknownOutOfRange {
+        /// The index.
+        index: usize,
+        /// Number of unknowns.
+        len: usize,
+    },
+    /// A seam transfer's linear part is not orthogonal, so the energy seen through it would not
+    /// be the energy of its unknown.
+    #[error(
+        "the transfer with coefficients {0:?} is not an isometry (rotation or reflection plus a \
+         translation)"
+    )]
+    TransferNotIsometry([f64; 6]),
+    /// Something only the joint (x, y) layout of the solver can carry was asked of the separate
+    /// one.
+    #[error("{0} needs the joint layout of the Dirichlet solver (Components::Joint)")]
+    NeedsJoint(String),
+    /// A load was put on a fixed vertex.
+    #[error("vertex {0} is fixed and cannot carry a load")]
+    LoadOnFixed(u32),
+    /// A fixed slot's value is not finite.
+    #[error("the value of fixed slot {0} is not finite")]
+    NonFiniteSlot(usize),
     /// The interior system is singular: some free vertices are not connected to any fixed vertex.
     #[error(
         "the harmonic system is singular: {0}; every connected part of the mesh needs at least one fixed vertex"

@@ -1,22 +1,19 @@
-//! Harmonic maps by the Dirichlet problem on the cotangent Laplacian (thesis 4.2.2 and 5.5: fix the
-//! texture coordinates of some vertices, solve for the rest).
+//! Harmonic maps of one mesh by the Dirichlet problem on the cotangent Laplacian (thesis 4.2.2 and
+//! 5.5: fix the texture coordinates of some vertices, solve for the rest).
 //!
-//! With vertices split into free (I) and fixed (B), the harmonic extension solves
-//! L_II x_I = −L_IB x_B. L_II is symmetric positive definite when every connected part of the mesh
-//! has a fixed vertex, so it is factored once by faer's sparse Cholesky (symbolic analysis with a
-//! fill-reducing ordering, then numeric LLᵀ); [`HarmonicSolver`] keeps that factor and solves any
-//! number of right-hand sides — u and v of a map are two columns of one solve.
+//! The special case of the seam-aware [`DirichletSolver`] without partners: vertices split into
+//! free (I) and fixed (B), the harmonic extension solves L_II x_I = −L_IB x_B with the per-corner
+//! cotangent weights, in the solver's `Separate` layout. L_II is symmetric positive definite when
+//! every connected part of the mesh has a fixed vertex, so it is factored once and
+//! [`HarmonicSolver`] solves any number of right-hand sides — u and v of a map are two columns of
+//! one solve.
 
+use crate::dirichlet::{Components, DirichletSolver, EdgeWeights, PiecePart, Role};
 use crate::error::MeshError;
-use crate::laplacian::cotan_weights;
-use faer::Mat;
-use faer::Side;
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::Llt;
-use faer::sparse::{SparseColMat, Triplet};
+use crate::laplacian::CrossAt;
 use kurbo::Point;
 
-const NOT_FREE: usize = usize::MAX;
+const NOT_FIXED: usize = usize::MAX;
 
 /// A factored Dirichlet problem on one mesh with one set of fixed vertices.
 #[derive(Debug, Clone)]
@@ -24,9 +21,7 @@ pub struct HarmonicSolver {
     n: usize,
     fixed: Vec<u32>,
     free: Vec<u32>,
-    /// (free row, fixed slot, L_if): the coupling block L_IB.
-    coupling: Vec<(usize, usize, f64)>,
-    llt: Llt<usize, f64>,
+    solver: DirichletSolver,
 }
 
 impl HarmonicSolver {
@@ -36,55 +31,44 @@ impl HarmonicSolver {
         triangles: &[[u32; 3]],
         fixed_vertices: &[u32],
     ) -> Result<Self, MeshError> {
+        Self::with_cross(vertices, triangles, fixed_vertices, CrossAt::FirstCorner)
+    }
+
+    /// [`HarmonicSolver::new`] with the cotangents' cross products evaluated as `cross_at` says.
+    pub fn with_cross(
+        vertices: &[Point],
+        triangles: &[[u32; 3]],
+        fixed_vertices: &[u32],
+        cross_at: CrossAt,
+    ) -> Result<Self, MeshError> {
         let n = vertices.len();
-        let mut slot = vec![NOT_FREE; n];
+        let mut slot = vec![NOT_FIXED; n];
         for (k, &v) in fixed_vertices.iter().enumerate() {
             let i = v as usize;
             if i >= n {
                 return Err(MeshError::VertexOutOfRange { index: v, len: n });
             }
-            if slot[i] != NOT_FREE {
+            if slot[i] != NOT_FIXED {
                 return Err(MeshError::FixedTwice(v));
             }
             slot[i] = k;
         }
-        let mut free_index = vec![NOT_FREE; n];
         let mut free = Vec::with_capacity(n.saturating_sub(fixed_vertices.len()));
-        for i in 0..n {
-            if slot[i] == NOT_FREE {
-                free_index[i] = free.len();
-                free.push(i as u32);
-            }
-        }
-        let weights = cotan_weights(vertices, triangles)?;
-        let mut entries = Vec::with_capacity(4 * weights.len());
-        let mut coupling = Vec::new();
-        let mut diagonal = vec![0.0; free.len()];
-        for &(i, j, w) in &weights {
-            let (i, j) = (i as usize, j as usize);
-            for (a, b) in [(i, j), (j, i)] {
-                let fa = free_index[a];
-                if fa == NOT_FREE {
-                    continue;
+        let roles: Vec<Role> = (0..n)
+            .map(|i| {
+                if slot[i] == NOT_FIXED {
+                    free.push(i as u32);
+                    Role::Free(free.len() - 1)
+                } else {
+                    Role::Fixed(slot[i])
                 }
-                entries.push(Triplet::new(fa, fa, w));
-                diagonal[fa] += w;
-                match free_index[b] {
-                    NOT_FREE => coupling.push((fa, slot[b], -w)),
-                    fb => entries.push(Triplet::new(fa, fb, -w)),
-                }
-            }
-        }
-        if let Some(k) = diagonal.iter().position(|&d| d == 0.0) {
-            return Err(MeshError::Singular(format!("free vertex {} is in no triangle", free[k])));
-        }
-        let m = free.len();
-        let l_ii = SparseColMat::<usize, f64>::try_new_from_triplets(m, m, &entries)
-            .map_err(|e| MeshError::Singular(format!("cannot assemble L_II: {e:?}")))?;
-        let llt = l_ii.sp_cholesky(Side::Lower).map_err(|e| {
-            MeshError::Singular(format!("Cholesky factorisation of L_II failed ({e})"))
-        })?;
-        Ok(HarmonicSolver { n, fixed: fixed_vertices.to_vec(), free, coupling, llt })
+            })
+            .collect();
+        let weights = EdgeWeights::per_corner(vertices, triangles, cross_at)?;
+        let part = PiecePart { weights: &weights, roles: &roles, loads: &[] };
+        let solver =
+            DirichletSolver::new(&[part], free.len(), fixed_vertices.len(), Components::Separate)?;
+        Ok(HarmonicSolver { n, fixed: fixed_vertices.to_vec(), free, solver })
     }
 
     /// Number of mesh vertices.
@@ -116,24 +100,14 @@ impl HarmonicSolver {
                 return Err(MeshError::NonFiniteValue(self.fixed[k]));
             }
         }
-        let m = self.free.len();
-        let mut rhs = Mat::<f64>::zeros(m, columns.len());
-        // rhs = −L_IB x_B.
-        for &(row, k, l_if) in &self.coupling {
-            for (c, col) in columns.iter().enumerate() {
-                rhs[(row, c)] -= l_if * col[k];
-            }
-        }
-        if m > 0 {
-            self.llt.solve_in_place(rhs.as_mut());
-        }
+        let free_values = self.solver.solve_columns(columns)?;
         let mut out = vec![vec![0.0; self.n]; columns.len()];
-        for (c, col) in columns.iter().enumerate() {
+        for ((o, col), solved) in out.iter_mut().zip(columns).zip(&free_values) {
             for (k, &v) in self.fixed.iter().enumerate() {
-                out[c][v as usize] = col[k];
+                o[v as usize] = col[k];
             }
             for (r, &v) in self.free.iter().enumerate() {
-                out[c][v as usize] = rhs[(r, c)];
+                o[v as usize] = solved[r];
             }
         }
         Ok(out)

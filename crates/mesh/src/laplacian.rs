@@ -10,11 +10,24 @@ use crate::error::MeshError;
 use faer::sparse::{SparseColMat, Triplet};
 use kurbo::Point;
 
+/// Where |e1 × e2| in cot = (e1 · e2) / |e1 × e2| is evaluated. Mathematically it is twice the
+/// triangle's area at every corner; in floating point the two choices round differently in the
+/// last bits, and each caller keeps the rounding its results were measured with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum CrossAt {
+    /// Once per triangle, at its first corner (the Laplacian's and the piece maps' convention).
+    #[default]
+    FirstCorner,
+    /// At each corner from that corner's own edge vectors (the sixfold curved-boundary patches).
+    EachCorner,
+}
+
 /// The cotangent weight ½(cot α) each triangle contributes to its three edges, as
 /// `(i, j, w)` for the edges (b,c), (c,a), (a,b) opposite corners a, b, c.
 pub(crate) fn cotan_weights(
     vertices: &[Point],
     triangles: &[[u32; 3]],
+    cross_at: CrossAt,
 ) -> Result<Vec<(u32, u32, f64)>, MeshError> {
     let mut out = Vec::with_capacity(3 * triangles.len());
     for (ti, t) in triangles.iter().enumerate() {
@@ -25,14 +38,15 @@ pub(crate) fn cotan_weights(
         }
         let p = t.map(|i| vertices[i as usize]);
         let double_area = (p[1] - p[0]).cross(p[2] - p[0]);
+        let degenerate = MeshError::DegenerateTriangle {
+            triangle: ti,
+            a: t[0],
+            b: t[1],
+            c: t[2],
+            area: 0.5 * double_area,
+        };
         if !(double_area.is_finite() && double_area.abs() > 0.0) {
-            return Err(MeshError::DegenerateTriangle {
-                triangle: ti,
-                a: t[0],
-                b: t[1],
-                c: t[2],
-                area: 0.5 * double_area,
-            });
+            return Err(degenerate);
         }
         for k in 0..3 {
             let (i, j) = ((k + 1) % 3, (k + 2) % 3);
@@ -40,8 +54,14 @@ pub(crate) fn cotan_weights(
             // |e1×e2| is twice the triangle's area for every corner.
             let e1 = p[i] - p[k];
             let e2 = p[j] - p[k];
-            let cot = e1.dot(e2) / double_area.abs();
-            out.push((t[i], t[j], 0.5 * cot));
+            let cross = match cross_at {
+                CrossAt::FirstCorner => double_area.abs(),
+                CrossAt::EachCorner => e1.cross(e2).abs(),
+            };
+            if cross == 0.0 {
+                return Err(degenerate);
+            }
+            out.push((t[i], t[j], 0.5 * (e1.dot(e2) / cross)));
         }
     }
     Ok(out)
@@ -53,7 +73,7 @@ pub fn cotan_laplacian(
     vertices: &[Point],
     triangles: &[[u32; 3]],
 ) -> Result<SparseColMat<usize, f64>, MeshError> {
-    let weights = cotan_weights(vertices, triangles)?;
+    let weights = cotan_weights(vertices, triangles, CrossAt::FirstCorner)?;
     let mut entries = Vec::with_capacity(4 * weights.len());
     for &(i, j, w) in &weights {
         let (i, j) = (i as usize, j as usize);

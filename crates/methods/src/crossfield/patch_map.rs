@@ -6,8 +6,9 @@
 //! equal steps of the segment's normalised arclength (so both sides of a seam are sampled at
 //! corresponding points, and the map along them is linear in that arclength on both), other edges
 //! at equal steps of their own arclength. Each patch is triangulated with the quality mesher, its
-//! boundary fixed on the rectangle in order, and its interior solved harmonically (cotangent
-//! weights, faer Cholesky via `unseam_mesh::HarmonicSolver`). The triangulation is Delaunay with
+//! boundary fixed on the rectangle in order, and its interior solved harmonically by the mesh
+//! crate's seam-aware Dirichlet solver in its single-mesh form, `unseam_mesh::HarmonicSolver`
+//! (cotangent weights, one sparse Cholesky factor for u and v). The triangulation is Delaunay with
 //! angles ≥ the mesher's limit, so its cotangent weights are positive and, the rectangle being
 //! convex, Tutte's theorem makes the map one-to-one (no flips); a triangle left with all three
 //! corners on one side is split at its centroid first.
@@ -20,6 +21,7 @@
 
 use super::arrangement::{Arrangement, EdgeKind};
 use super::line_groups::{PieceLayout, Sizes, edge_length};
+use super::patches::Patch;
 use kurbo::Point;
 use unseam_garment::{ARCLEN_ACCURACY_MM, Piece};
 use unseam_mesh::{HarmonicSolver, MeshOptions, triangulate_polygon};
@@ -55,17 +57,15 @@ fn resample_polyline(pts: &[Point], k: usize) -> Vec<Point> {
     out
 }
 
-/// Map every patch of a piece; returns its parameterization (mesh and per-corner pattern points).
-pub fn map_piece(
+/// Stage 1: sample every edge of the arrangement once (new sample vertices appended to
+/// `vertices`): seam edges at equal steps of the segment's normalised arclength, others along
+/// their polyline.
+fn sample_edges(
     piece: &Piece,
-    layout: &PieceLayout,
-    tiles: &[u32],
+    arr: &Arrangement,
     steps: &[usize],
-    seam_segments: &[bool],
-    opts: &MeshOptions,
-) -> Result<PieceParam, String> {
-    let arr: &Arrangement = &layout.arrangement;
-    let mut vertices: Vec<Point> = arr.vertices.iter().map(|v| v.point).collect();
+    vertices: &mut Vec<Point>,
+) -> EdgeSamples {
     let mut samples = EdgeSamples { ids: Vec::with_capacity(arr.edges.len()) };
     for (e, edge) in arr.edges.iter().enumerate() {
         let k = steps[e].max(1);
@@ -92,6 +92,91 @@ pub fn map_piece(
         ids.push(edge.to as u32);
         samples.ids.push(ids);
     }
+    samples
+}
+
+/// A patch's boundary ring: vertex ids and their points on the rectangle.
+struct Ring {
+    ids: Vec<u32>,
+    uv: Vec<Point>,
+}
+
+/// Stage 2: the ring of one patch, its sides' samples in order, each side mapped linearly onto
+/// its side of the rectangle with the given corners.
+fn patch_ring(patch: &Patch, samples: &EdgeSamples, corners: &[Point; 4]) -> Ring {
+    let mut ring = Ring { ids: Vec::new(), uv: Vec::new() };
+    for (k, side) in patch.sides.iter().enumerate() {
+        let Some(&hedge) = side.first() else { continue };
+        let mut ids = samples.ids[hedge / 2].clone();
+        if hedge % 2 == 1 {
+            ids.reverse();
+        }
+        let n = ids.len() - 1;
+        for (j, &id) in ids[..n].iter().enumerate() {
+            ring.ids.push(id);
+            ring.uv.push(corners[k].lerp(corners[(k + 1) % 4], j as f64 / n as f64));
+        }
+    }
+    ring
+}
+
+/// Stage 3: open every degenerate side (a sharp tip counted as two corners) at vertex V: V keeps
+/// the end of one of its two sides (a seam side if there is one, so the seam is exact to its end)
+/// and a point TIP_CUT_MM along the other side starts that one; the short ring edge between them
+/// spans the rectangle's side (a sliver of the tip, ~TIP_CUT_MM², is left out).
+fn cut_tips(
+    arr: &Arrangement,
+    patch: &Patch,
+    seam_segments: &[bool],
+    corners: &[Point; 4],
+    ring: &mut Ring,
+    vertices: &mut Vec<Point>,
+) {
+    for (k, tip) in patch.degenerate_at.iter().enumerate() {
+        let Some(v) = *tip else { continue };
+        let Some(r) = ring.ids.iter().position(|&i| i as usize == v) else { continue };
+        let m = ring.ids.len();
+        let on_seam = |side: usize| {
+            patch.sides[side].first().is_some_and(|&h| match arr.edges[h / 2].kind {
+                EdgeKind::Boundary { segment } => {
+                    seam_segments.get(segment).copied().unwrap_or(false)
+                }
+                EdgeKind::Line { .. } => false,
+            })
+        };
+        let (before, after) = ((k + 3) % 4, (k + 1) % 4);
+        // Keep V on side `before` (uv = corner k) and cut side `after`, or the other way.
+        let keep_before = on_seam(before) || !on_seam(after);
+        let at = vertices[v];
+        let (other, corner_v, corner_cut) = if keep_before {
+            ((r + 1) % m, corners[k], corners[after])
+        } else {
+            ((r + m - 1) % m, corners[after], corners[k])
+        };
+        let q = vertices[ring.ids[other] as usize];
+        let t = (TIP_CUT_MM / (q - at).hypot().max(TIP_CUT_MM)).min(0.5);
+        let cut_uv = corner_cut.lerp(ring.uv[other], t);
+        let id = vertices.len() as u32;
+        vertices.push(at.lerp(q, t));
+        ring.uv[r] = corner_v;
+        let at_ring = if keep_before { r + 1 } else { r };
+        ring.ids.insert(at_ring, id);
+        ring.uv.insert(at_ring, cut_uv);
+    }
+}
+
+/// Map every patch of a piece; returns its parameterization (mesh and per-corner pattern points).
+pub fn map_piece(
+    piece: &Piece,
+    layout: &PieceLayout,
+    tiles: &[u32],
+    steps: &[usize],
+    seam_segments: &[bool],
+    opts: &MeshOptions,
+) -> Result<PieceParam, String> {
+    let arr: &Arrangement = &layout.arrangement;
+    let mut vertices: Vec<Point> = arr.vertices.iter().map(|v| v.point).collect();
+    let samples = sample_edges(piece, arr, steps, &mut vertices);
     let mut triangles = Vec::new();
     let mut uv = Vec::new();
     for patch in &layout.patches {
@@ -99,73 +184,22 @@ pub fn map_piece(
         let h = tiles[patch.sizing_edge(1) / 2] as f64;
         let corners =
             [Point::new(0.0, 0.0), Point::new(w, 0.0), Point::new(w, h), Point::new(0.0, h)];
-        let mut ring: Vec<u32> = Vec::new();
-        let mut ring_uv: Vec<Point> = Vec::new();
-        for (k, side) in patch.sides.iter().enumerate() {
-            let Some(&hedge) = side.first() else { continue };
-            let mut ids = samples.ids[hedge / 2].clone();
-            if hedge % 2 == 1 {
-                ids.reverse();
-            }
-            let n = ids.len() - 1;
-            for (j, &id) in ids[..n].iter().enumerate() {
-                ring.push(id);
-                ring_uv.push(corners[k].lerp(corners[(k + 1) % 4], j as f64 / n as f64));
-            }
-        }
-        // A degenerate side (a sharp tip counted as two corners) at vertex V: V keeps the end of
-        // one of its two sides (a seam side if there is one, so the seam is exact to its end) and
-        // a point TIP_CUT_MM along the other side starts that one; the short ring edge between
-        // them spans the rectangle's side (a sliver of the tip, ~TIP_CUT_MM², is left out).
-        for (k, tip) in patch.degenerate_at.iter().enumerate() {
-            let Some(v) = *tip else { continue };
-            let Some(r) = ring.iter().position(|&i| i as usize == v) else { continue };
-            let m = ring.len();
-            let on_seam = |side: usize| {
-                patch.sides[side].first().is_some_and(|&h| match arr.edges[h / 2].kind {
-                    EdgeKind::Boundary { segment } => {
-                        seam_segments.get(segment).copied().unwrap_or(false)
-                    }
-                    EdgeKind::Line { .. } => false,
-                })
-            };
-            let (before, after) = ((k + 3) % 4, (k + 1) % 4);
-            // Keep V on side `before` (uv = corner k) and cut side `after`, or the other way.
-            let keep_before = on_seam(before) || !on_seam(after);
-            let at = vertices[v];
-            let (other, corner_v, corner_cut) = if keep_before {
-                ((r + 1) % m, corners[k], corners[after])
-            } else {
-                ((r + m - 1) % m, corners[after], corners[k])
-            };
-            let q = vertices[ring[other] as usize];
-            let t = (TIP_CUT_MM / (q - at).hypot().max(TIP_CUT_MM)).min(0.5);
-            let cut_uv = corner_cut.lerp(ring_uv[other], t);
-            let id = vertices.len() as u32;
-            vertices.push(at.lerp(q, t));
-            ring_uv[r] = corner_v;
-            if keep_before {
-                ring.insert(r + 1, id);
-                ring_uv.insert(r + 1, cut_uv);
-            } else {
-                ring.insert(r, id);
-                ring_uv.insert(r, cut_uv);
-            }
-        }
-        let polygon: Vec<Point> = ring.iter().map(|&i| vertices[i as usize]).collect();
-        let (pv, mut pt) = triangulate_polygon(&polygon, opts)
+        let mut ring = patch_ring(patch, &samples, &corners);
+        cut_tips(arr, patch, seam_segments, &corners, &mut ring, &mut vertices);
+        // Stage 4: triangulate the ring, fix it on the rectangle, solve the interior.
+        let polygon: Vec<Point> = ring.ids.iter().map(|&i| vertices[i as usize]).collect();
+        let (mut pv, mut pt) = triangulate_polygon(&polygon, opts)
             .map_err(|e| format!("patch {}: {e}", patch.face))?;
-        let m = ring.len();
-        let mut pv = pv;
+        let m = ring.ids.len();
         if w > 0.0 && h > 0.0 {
-            split_flat_triangles(&mut pv, &mut pt, &ring_uv, m);
+            split_flat_triangles(&mut pv, &mut pt, &ring.uv, m);
         }
         let fixed: Vec<u32> = (0..m as u32).collect();
         let solver = HarmonicSolver::new(&pv, &pt, &fixed)
             .map_err(|e| format!("patch {}: {e}", patch.face))?;
         let puv =
-            solver.solve_points(&ring_uv).map_err(|e| format!("patch {}: {e}", patch.face))?;
-        let mut global = ring.clone();
+            solver.solve_points(&ring.uv).map_err(|e| format!("patch {}: {e}", patch.face))?;
+        let mut global = ring.ids.clone();
         for p in &pv[m..] {
             global.push(vertices.len() as u32);
             vertices.push(*p);

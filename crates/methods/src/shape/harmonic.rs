@@ -1,30 +1,29 @@
 //! The harmonic map with transfer functions (thesis 5.5.2, eq. 5.7), as one symmetric positive
-//! definite system for the whole garment.
+//! definite system for the whole garment, solved by `unseam_mesh`'s seam-aware
+//! [`DirichletSolver`].
 //!
 //! Every vertex of every piece gets a role: fixed at a pattern point, or an unknown x_I seen
 //! through a transfer, u = T(x_I) = L x_I + t. A seam's side-a vertex and its side-b partner share
 //! one unknown (b sees it through T⁻¹), which is the thesis's explicit/implicit pairing. Instead of
 //! the thesis's normalised, non-symmetric rows we minimise the Dirichlet energy
-//! E = Σ_pieces Σ_edges w_ij |u_i − u_j|² (w the cotangent weights, [`cotan_laplacian`]) with that
-//! substitution: each edge contributes w |L_i x_I − L_j x_J + (t_i − t_j)|², whose normal equations
-//! add w·L_iᵀL_i, w·L_jᵀL_j on the diagonal blocks and −w·L_iᵀL_j off them — symmetric, and positive
-//! definite as soon as every connected group of unknowns touches a fixed vertex (the cotangent
-//! energy is positive semi-definite on any planar mesh, obtuse angles included).
+//! E = Σ_pieces Σ_edges w_ij |u_i − u_j|² (w the cotangent weights of each piece's
+//! [`cotan_laplacian`], one entry per edge) with that substitution; the solver's module doc gives
+//! the normal equations. The transfers are symmetries of the print (quarter turns and mirrors with
+//! exact 0/±1 entries), so the solver's joint (x, y) layout carries them and its isometry check
+//! holds exactly.
 //!
-//! Optional natural boundary: a vertex flagged `neumann` gets the extra linear term
-//! −2 u_i·(L u⁰)_i with u⁰ the piece's rigid placement, so the energy is that of the displacement
-//! u − u⁰ there: an unsewn boundary then follows its neighbours instead of being pinned.
-//!
-//! faer's sparse Cholesky factors the system; [`TransferSystem`] keeps the symbolic analysis so a
-//! second numeric factorisation on the same pattern (e.g. another weighting) skips it.
+//! Optional natural boundary: a vertex flagged `neumann` gets the load g_i = (L u⁰)_i with u⁰ the
+//! piece's rigid placement (the energy's extra term −2 u_i·g_i), so the energy is that of the
+//! displacement u − u⁰ there: an unsewn boundary then follows its neighbours instead of being
+//! pinned.
 
 use super::transfer::Transfer;
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
-use faer::sparse::{SparseColMat, Triplet};
-use faer::{Mat, Side};
-use kurbo::{Point, Vec2};
-use unseam_mesh::{PieceMesh, cotan_laplacian};
+use faer::sparse::linalg::solvers::SymbolicLlt;
+use kurbo::{Affine, Point, Vec2};
+use unseam_mesh::{
+    Components, DirichletSolver, EdgeWeights, PieceMesh, PiecePart, Role as SolverRole,
+    cotan_laplacian,
+};
 
 /// What a vertex is in the global system.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,9 +60,8 @@ pub enum HarmonicError {
 /// A factored garment-wide system.
 pub struct TransferSystem {
     n: usize,
-    symbolic: SymbolicLlt<usize>,
-    llt: Llt<usize, f64>,
-    rhs: Vec<f64>,
+    solver: DirichletSolver,
+    fixed: Vec<Point>,
 }
 
 /// One piece's input to the global system.
@@ -80,49 +78,74 @@ pub struct PieceSystem<'a> {
     pub neumann: &'a [bool],
 }
 
+/// A piece translated into the solver's terms.
+struct SolverPiece {
+    weights: EdgeWeights,
+    roles: Vec<SolverRole>,
+    loads: Vec<(u32, Vec2)>,
+}
+
+/// The transfer as an affine map (exact: its entries are 0 and ±1).
+fn affine(map: &Transfer) -> Affine {
+    let m = map.linear_matrix();
+    Affine::new([m[0][0], m[1][0], m[0][1], m[1][1], map.translation.x, map.translation.y])
+}
+
+/// Edge weights, roles (fixed points appended to `fixed`) and Neumann loads of one piece.
+fn solver_piece(p: &PieceSystem<'_>, fixed: &mut Vec<Point>) -> Result<SolverPiece, HarmonicError> {
+    let lap = cotan_laplacian(&p.mesh.vertices, &p.mesh.triangles).map_err(|e| {
+        HarmonicError::Laplacian { piece: p.name.to_string(), message: e.to_string() }
+    })?;
+    let l = lap.as_ref();
+    let (cp, ri, val) = (l.symbolic().col_ptr(), l.symbolic().row_idx(), l.val());
+    let nv = p.mesh.vertices.len();
+    let mut flux = vec![Vec2::ZERO; nv];
+    for j in 0..nv {
+        for k in cp[j]..cp[j + 1] {
+            flux[ri[k]] += p.rigid[j].to_vec2() * val[k];
+        }
+    }
+    let mut roles = Vec::with_capacity(p.roles.len());
+    let mut loads = Vec::new();
+    for (i, role) in p.roles.iter().enumerate() {
+        roles.push(match role {
+            Role::Fixed(at) => {
+                if !(at.x.is_finite() && at.y.is_finite()) {
+                    return Err(HarmonicError::Factor(format!(
+                        "piece '{}': vertex {i} is fixed at a non-finite point",
+                        p.name
+                    )));
+                }
+                fixed.push(*at);
+                SolverRole::Fixed(fixed.len() - 1)
+            }
+            Role::Unknown { index, map } => {
+                if p.neumann[i] {
+                    loads.push((i as u32, flux[i]));
+                }
+                SolverRole::Shared { unknown: *index, transfer: affine(map) }
+            }
+        });
+    }
+    Ok(SolverPiece { weights: EdgeWeights::from_laplacian(&lap), roles, loads })
+}
+
 impl TransferSystem {
     /// Assemble and factor the normal equations for `n_unknowns` shared unknowns.
     pub fn new(
         pieces: &[PieceSystem<'_>],
         n_unknowns: usize,
     ) -> Result<TransferSystem, HarmonicError> {
-        let n = 2 * n_unknowns;
-        let mut trip: Vec<Triplet<usize, usize, f64>> = Vec::new();
-        let mut rhs = vec![0.0; n];
-        for p in pieces {
-            let lap = cotan_laplacian(&p.mesh.vertices, &p.mesh.triangles).map_err(|e| {
-                HarmonicError::Laplacian { piece: p.name.to_string(), message: e.to_string() }
-            })?;
-            let lap = lap.as_ref();
-            let (cp, ri, val) = (lap.symbolic().col_ptr(), lap.symbolic().row_idx(), lap.val());
-            let nv = p.mesh.vertices.len();
-            let mut flux = vec![Vec2::ZERO; nv];
-            for j in 0..nv {
-                for k in cp[j]..cp[j + 1] {
-                    let i = ri[k];
-                    flux[i] += p.rigid[j].to_vec2() * val[k];
-                    if i < j {
-                        edge_term(&mut trip, &mut rhs, -val[k], p.roles[i], p.roles[j]);
-                    }
-                }
-            }
-            for (i, role) in p.roles.iter().enumerate() {
-                if let (true, Role::Unknown { index, map }) = (p.neumann[i], role) {
-                    // −2 u·g with u = L x + t adds Lᵀg to the right side.
-                    let m = map.linear_matrix();
-                    let g = flux[i];
-                    rhs[2 * index] += m[0][0] * g.x + m[1][0] * g.y;
-                    rhs[2 * index + 1] += m[0][1] * g.x + m[1][1] * g.y;
-                }
-            }
-        }
-        let mat = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &trip)
-            .map_err(|e| HarmonicError::Factor(format!("{e:?}")))?;
-        let symbolic = SymbolicLlt::try_new(mat.symbolic(), Side::Lower)
-            .map_err(|e| HarmonicError::Factor(format!("{e:?}")))?;
-        let llt = Llt::try_new_with_symbolic(symbolic.clone(), mat.as_ref(), Side::Lower)
-            .map_err(|e| HarmonicError::Factor(format!("{e}")))?;
-        Ok(TransferSystem { n, symbolic, llt, rhs })
+        let mut fixed = Vec::new();
+        let translated: Vec<SolverPiece> =
+            pieces.iter().map(|p| solver_piece(p, &mut fixed)).collect::<Result<_, _>>()?;
+        let parts: Vec<PiecePart<'_>> = translated
+            .iter()
+            .map(|s| PiecePart { weights: &s.weights, roles: &s.roles, loads: &s.loads })
+            .collect();
+        let solver = DirichletSolver::new(&parts, n_unknowns, fixed.len(), Components::Joint)
+            .map_err(|e| HarmonicError::Factor(e.to_string()))?;
+        Ok(TransferSystem { n: 2 * n_unknowns, solver, fixed })
     }
 
     /// Number of scalar unknowns (two per shared unknown).
@@ -135,57 +158,17 @@ impl TransferSystem {
         self.n == 0
     }
 
-    /// The symbolic factorisation, for reuse on another matrix with the same pattern.
-    pub fn symbolic(&self) -> &SymbolicLlt<usize> {
-        &self.symbolic
+    /// The symbolic factorisation, for reuse on another matrix with the same pattern (absent
+    /// when there is nothing to solve).
+    pub fn symbolic(&self) -> Option<&SymbolicLlt<usize>> {
+        self.solver.symbolic()
     }
 
     /// Solve; returns every shared unknown.
     pub fn solve(&self) -> Vec<Point> {
-        let mut b = Mat::<f64>::from_fn(self.n, 1, |i, _| self.rhs[i]);
-        if self.n > 0 {
-            self.llt.solve_in_place(b.as_mut());
-        }
-        (0..self.n / 2).map(|i| Point::new(b[(2 * i, 0)], b[(2 * i + 1, 0)])).collect()
-    }
-}
-
-/// Add w |u_i − u_j|² to the normal equations.
-fn edge_term(
-    trip: &mut Vec<Triplet<usize, usize, f64>>,
-    rhs: &mut [f64],
-    w: f64,
-    ri: Role,
-    rj: Role,
-) {
-    // d = Σ_k D_k x_k + c, with D = ±L (2×2) on each unknown side.
-    let mut blocks: Vec<(usize, [[f64; 2]; 2])> = Vec::with_capacity(2);
-    let mut c = Vec2::ZERO;
-    for (role, sign) in [(ri, 1.0), (rj, -1.0)] {
-        match role {
-            Role::Fixed(p) => c += p.to_vec2() * sign,
-            Role::Unknown { index, map } => {
-                let m = map.linear_matrix();
-                blocks.push((index, m.map(|r| r.map(|v| v * sign))));
-                c += map.translation * sign;
-            }
-        }
-    }
-    // Normal equations of w|Σ D_k x_k + c|²: Σ_l w D_kᵀ D_l x_l = −w D_kᵀ c.
-    for &(k, dk) in &blocks {
-        for &(l, dl) in &blocks {
-            for a in 0..2 {
-                for b in 0..2 {
-                    let v = w * (dk[0][a] * dl[0][b] + dk[1][a] * dl[1][b]);
-                    if v != 0.0 {
-                        trip.push(Triplet::new(2 * k + a, 2 * l + b, v));
-                    }
-                }
-            }
-        }
-        for a in 0..2 {
-            rhs[2 * k + a] -= w * (dk[0][a] * c.x + dk[1][a] * c.y);
-        }
+        // The fixed points were checked when the system was built and their count is the
+        // solver's, so the solve cannot reject them.
+        self.solver.solve(&self.fixed).unwrap_or_default()
     }
 }
 

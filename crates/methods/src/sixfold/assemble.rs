@@ -15,11 +15,10 @@ use super::triangle_tiles::{
     LATTICE_TRIANGLE, barycentric, interpolate, lattice_corners, triangle_jacobian,
 };
 use super::{SixfoldError, SixfoldOptions};
-use spade::{DelaunayTriangulation, Point2, Triangulation};
 use std::collections::HashMap;
 use unseam_garment::{Garment, SegmentRef};
 use unseam_geom::{Orientation, Point, Vec2, orient2d};
-use unseam_mesh::PieceMesh;
+use unseam_mesh::{PieceMesh, delaunay_triangles};
 use unseam_param::PieceParam;
 
 /// Most samples on a straight side of a patch; the refinement grades from the fine curve samples.
@@ -85,15 +84,19 @@ fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
 
-/// Run everything after meshing on piece `pi`.
-pub fn piece(
-    garment: &Garment,
-    pi: usize,
-    pm: &PieceMesh,
-    edges: &[BoundaryEdge],
-    opts: &SixfoldOptions,
-) -> Result<PieceOutcome, SixfoldError> {
-    let piece = &garment.pieces[pi];
+/// The coarse mesh after smoothing and seam grading, with its distortion at each step.
+struct Coarse {
+    vertices: Vec<Point>,
+    triangles: Vec<[u32; 3]>,
+    distortion_meshed: Vec<(f64, f64)>,
+    distortion_smoothed: Vec<(f64, f64)>,
+    distortion_final: Vec<(f64, f64)>,
+    alignment_before: Alignment,
+    alignment_after: Alignment,
+}
+
+/// Stage 1: split short boundary edges, smooth, and stagger the second row along seams.
+fn improve_coarse(garment: &Garment, pi: usize, pm: &PieceMesh, opts: &SixfoldOptions) -> Coarse {
     let mut vertices = pm.vertices.clone();
     let mut triangles = pm.triangles.clone();
     let mut fixed = vec![false; vertices.len()];
@@ -120,46 +123,94 @@ pub fn piece(
     stagger_second_row(&mut vertices, &triangles, &fixed, &tangent, &loop_index, opts.seam_stagger);
     let alignment_after = seam_alignment(&vertices, &triangles, &tangent);
     let distortion_final = distortions(&vertices, &triangles);
+    Coarse {
+        vertices,
+        triangles,
+        distortion_meshed,
+        distortion_smoothed,
+        distortion_final,
+        alignment_before,
+        alignment_after,
+    }
+}
 
-    let coarse_uv: Vec<[Point; 3]> =
-        triangles.iter().map(|t| lattice_corners(t.map(|i| vertices[i as usize]))).collect();
+/// Which coarse triangles become fine patches, and how finely their straight sides are sampled.
+struct RefinePlan {
+    /// Curved boundary edge (index into the edges) of each directed coarse edge on a curve.
+    curved: HashMap<(u32, u32), usize>,
+    /// Sample spacing wanted on each undirected straight side next to a patch.
+    spacing: HashMap<(u32, u32), f64>,
+    /// Whether each coarse triangle is replaced by a patch.
+    refined: Vec<bool>,
+}
+
+impl RefinePlan {
+    /// The curved boundary edge on side k (corner k to k + 1) of a triangle.
+    fn curved_side(&self, t: &[u32; 3], k: usize) -> Option<usize> {
+        self.curved.get(&(t[k], t[(k + 1) % 3])).copied()
+    }
+}
+
+/// Stage 2: a triangle with a side on a finely sampled curve is refined; its straight sides get
+/// that curve's sample spacing (the finest over the triangles sharing them).
+fn plan_refinement(
+    vertices: &[Point],
+    triangles: &[[u32; 3]],
+    edges: &[BoundaryEdge],
+) -> RefinePlan {
     let curved: HashMap<(u32, u32), usize> = edges
         .iter()
         .enumerate()
         .filter(|(_, e)| e.fine > 1)
         .map(|(k, e)| ((e.a, e.b), k))
         .collect();
-    let curved_side = |t: &[u32; 3], k: usize| curved.get(&(t[k], t[(k + 1) % 3])).copied();
-
-    // Fine spacing wanted next to each refined triangle's sides: its curve sample spacing.
-    let mut spacing: HashMap<(u32, u32), f64> = HashMap::new();
-    let mut refined = vec![false; triangles.len()];
+    let mut plan =
+        RefinePlan { curved, spacing: HashMap::new(), refined: vec![false; triangles.len()] };
     for (ti, t) in triangles.iter().enumerate() {
         let h = (0..3)
-            .filter_map(|k| curved_side(t, k))
+            .filter_map(|k| plan.curved_side(t, k))
             .map(|e| {
                 let e = &edges[e];
                 (vertices[e.b as usize] - vertices[e.a as usize]).hypot() / e.fine as f64
             })
             .fold(f64::INFINITY, f64::min);
         if h.is_finite() {
-            refined[ti] = true;
+            plan.refined[ti] = true;
             for k in 0..3 {
-                if curved_side(t, k).is_none() {
-                    let e = spacing.entry(key(t[k], t[(k + 1) % 3])).or_insert(h);
+                if plan.curved_side(t, k).is_none() {
+                    let e = plan.spacing.entry(key(t[k], t[(k + 1) % 3])).or_insert(h);
                     *e = e.min(h);
                 }
             }
         }
     }
+    plan
+}
 
-    let mut out_vertices = vertices.clone();
-    // Samples of each sampled straight side, from its lower to its higher vertex index.
+/// Samples of each sampled straight side, from its lower to its higher vertex index.
+struct SideIds(HashMap<(u32, u32), Vec<u32>>);
+
+impl SideIds {
+    /// The sampled ids of side (a → b), in order from a.
+    fn along(&self, a: u32, b: u32) -> Vec<u32> {
+        let Some(ids) = self.0.get(&key(a, b)) else { return Vec::new() };
+        if a < b { ids.clone() } else { ids.iter().rev().copied().collect() }
+    }
+}
+
+/// Stage 3: put the samples of every straight side next to a patch into `out_vertices` (in
+/// triangle order), shared by the two triangles on that side.
+fn sample_straight_sides(
+    vertices: &[Point],
+    triangles: &[[u32; 3]],
+    plan: &RefinePlan,
+    out_vertices: &mut Vec<Point>,
+) -> SideIds {
     let mut side_ids: HashMap<(u32, u32), Vec<u32>> = HashMap::new();
-    for t in &triangles {
+    for t in triangles {
         for k in 0..3 {
             let kk = key(t[k], t[(k + 1) % 3]);
-            let Some(&h) = spacing.get(&kk) else { continue };
+            let Some(&h) = plan.spacing.get(&kk) else { continue };
             if side_ids.contains_key(&kk) {
                 continue;
             }
@@ -175,117 +226,178 @@ pub fn piece(
             side_ids.insert(kk, ids);
         }
     }
-    // The sampled ids of side (a → b), in order from a.
-    let side_from = |a: u32, b: u32| -> Vec<u32> {
-        let Some(ids) = side_ids.get(&key(a, b)) else { return Vec::new() };
-        if a < b { ids.clone() } else { ids.iter().rev().copied().collect() }
-    };
+    SideIds(side_ids)
+}
 
-    let mut out_triangles = Vec::with_capacity(triangles.len());
-    let mut out_uv = Vec::with_capacity(triangles.len());
-    let mut refined_count = 0;
-    for (ti, t) in triangles.iter().enumerate() {
-        let corners = t.map(|i| vertices[i as usize]);
-        let uv = coarse_uv[ti];
-        if refined[ti] {
-            refined_count += 1;
-            let mut sides: [SideSamples; 3] = Default::default();
-            let mut loop_ids: Vec<Option<u32>> = Vec::new();
-            for k in 0..3 {
-                loop_ids.push(Some(t[k]));
-                if let Some(e) = curved_side(t, k) {
-                    sides[k] = curve_samples(garment, pi, &edges[e]);
-                    loop_ids.extend(sides[k].points.iter().map(|_| None));
-                } else {
-                    let ids = side_from(t[k], t[(k + 1) % 3]);
-                    let m = ids.len() + 1;
-                    sides[k] = SideSamples {
-                        points: ids.iter().map(|&i| out_vertices[i as usize]).collect(),
-                        t: (1..m).map(|j| j as f64 / m as f64).collect(),
-                    };
-                    loop_ids.extend(ids.into_iter().map(Some));
-                }
-            }
-            let patch = harmonic_patch(corners, uv, &sides).map_err(|err| {
-                let e = (0..3).find_map(|k| curved_side(t, k)).map_or(0, |e| edges[e].segment);
-                let segment = piece.boundary[e].id.clone();
-                match err {
-                    PatchError::NotSimple => SixfoldError::CurveLeavesTriangle {
-                        piece: piece.name.clone(),
-                        segment,
-                        samples: pm.boundary.iter().filter(|bv| bv.segment == e).count(),
-                    },
-                    PatchError::Solve(reason) => {
-                        SixfoldError::Patch { piece: piece.name.clone(), segment, reason }
-                    }
-                    PatchError::Flipped => SixfoldError::Patch {
-                        piece: piece.name.clone(),
-                        segment,
-                        reason: "a fine triangle is inverted in pattern space".into(),
-                    },
-                }
-            })?;
-            let global: Vec<u32> = (0..patch.vertices.len())
-                .map(|i| match loop_ids.get(i).copied().flatten() {
-                    Some(id) => id,
-                    None => {
-                        out_vertices.push(patch.vertices[i]);
-                        (out_vertices.len() - 1) as u32
-                    }
-                })
-                .collect();
-            for ft in &patch.triangles {
-                out_triangles.push(ft.map(|i| global[i as usize]));
-                out_uv.push(ft.map(|i| patch.uv[i as usize]));
-            }
-        } else if (0..3).any(|k| spacing.contains_key(&key(t[k], t[(k + 1) % 3]))) {
-            // A neighbour of patches: split it along the sampled sides, same affine map.
-            let mut ids = Vec::new();
-            let mut side_of = Vec::new();
-            for k in 0..3 {
-                ids.push(t[k]);
-                side_of.push([(k + 2) % 3, k]);
-                let samples = side_from(t[k], t[(k + 1) % 3]);
-                side_of.extend(samples.iter().map(|_| [k, k]));
-                ids.extend(samples);
-            }
-            for sub in split_sampled_triangle(&out_vertices, &ids, &side_of) {
-                let xy = sub.map(|i| out_vertices[i as usize]);
-                out_triangles.push(sub);
-                out_uv.push(
-                    xy.map(|p| barycentric(corners, p).map_or(uv[0], |b| interpolate(uv, b))),
-                );
-            }
+/// The output mesh being built: vertices, triangles and their pattern points.
+struct FineMesh {
+    vertices: Vec<Point>,
+    triangles: Vec<[u32; 3]>,
+    uv: Vec<[Point; 3]>,
+}
+
+/// What one piece's patches need to know about it.
+struct PieceContext<'a> {
+    garment: &'a Garment,
+    pi: usize,
+    pm: &'a PieceMesh,
+    edges: &'a [BoundaryEdge],
+    plan: &'a RefinePlan,
+    sides: &'a SideIds,
+}
+
+/// Stage 4a: replace coarse triangle `t` by a fine harmonic patch reaching the true curve.
+fn emit_patch(
+    cx: &PieceContext<'_>,
+    t: &[u32; 3],
+    corners: [Point; 3],
+    uv: [Point; 3],
+    out: &mut FineMesh,
+) -> Result<(), SixfoldError> {
+    let mut sides: [SideSamples; 3] = Default::default();
+    let mut loop_ids: Vec<Option<u32>> = Vec::new();
+    for k in 0..3 {
+        loop_ids.push(Some(t[k]));
+        if let Some(e) = cx.plan.curved_side(t, k) {
+            sides[k] = curve_samples(cx.garment, cx.pi, &cx.edges[e]);
+            loop_ids.extend(sides[k].points.iter().map(|_| None));
         } else {
-            out_triangles.push(*t);
-            out_uv.push(uv);
+            let ids = cx.sides.along(t[k], t[(k + 1) % 3]);
+            let m = ids.len() + 1;
+            sides[k] = SideSamples {
+                points: ids.iter().map(|&i| out.vertices[i as usize]).collect(),
+                t: (1..m).map(|j| j as f64 / m as f64).collect(),
+            };
+            loop_ids.extend(ids.into_iter().map(Some));
         }
     }
+    let patch = harmonic_patch(corners, uv, &sides).map_err(|err| patch_error(cx, t, err))?;
+    let global: Vec<u32> = (0..patch.vertices.len())
+        .map(|i| match loop_ids.get(i).copied().flatten() {
+            Some(id) => id,
+            None => {
+                out.vertices.push(patch.vertices[i]);
+                (out.vertices.len() - 1) as u32
+            }
+        })
+        .collect();
+    for ft in &patch.triangles {
+        out.triangles.push(ft.map(|i| global[i as usize]));
+        out.uv.push(ft.map(|i| patch.uv[i as usize]));
+    }
+    Ok(())
+}
 
-    let area_mm2 = distortion_final.iter().map(|d| d.1).sum();
+/// The method's error for a patch that failed, naming the curved segment.
+fn patch_error(cx: &PieceContext<'_>, t: &[u32; 3], err: PatchError) -> SixfoldError {
+    let piece = &cx.garment.pieces[cx.pi];
+    let e = (0..3).find_map(|k| cx.plan.curved_side(t, k)).map_or(0, |e| cx.edges[e].segment);
+    let segment = piece.boundary[e].id.clone();
+    match err {
+        PatchError::NotSimple => SixfoldError::CurveLeavesTriangle {
+            piece: piece.name.clone(),
+            segment,
+            samples: cx.pm.boundary.iter().filter(|bv| bv.segment == e).count(),
+        },
+        PatchError::Solve(reason) => {
+            SixfoldError::Patch { piece: piece.name.clone(), segment, reason }
+        }
+        PatchError::Flipped => SixfoldError::Patch {
+            piece: piece.name.clone(),
+            segment,
+            reason: "a fine triangle is inverted in pattern space".into(),
+        },
+    }
+}
+
+/// Stage 4b: split a neighbour of patches along its sampled sides, same affine map.
+fn emit_split(
+    sides: &SideIds,
+    t: &[u32; 3],
+    corners: [Point; 3],
+    uv: [Point; 3],
+    out: &mut FineMesh,
+) {
+    let mut ids = Vec::new();
+    let mut side_of = Vec::new();
+    for k in 0..3 {
+        ids.push(t[k]);
+        side_of.push([(k + 2) % 3, k]);
+        let samples = sides.along(t[k], t[(k + 1) % 3]);
+        side_of.extend(samples.iter().map(|_| [k, k]));
+        ids.extend(samples);
+    }
+    for sub in split_sampled_triangle(&out.vertices, &ids, &side_of) {
+        let xy = sub.map(|i| out.vertices[i as usize]);
+        out.triangles.push(sub);
+        out.uv.push(xy.map(|p| barycentric(corners, p).map_or(uv[0], |b| interpolate(uv, b))));
+    }
+}
+
+/// Mean edge length of a mesh (every triangle side counted once per triangle).
+fn mean_edge(vertices: &[Point], triangles: &[[u32; 3]]) -> f64 {
     let (mut len_sum, mut len_n) = (0.0, 0usize);
-    for t in &triangles {
+    for t in triangles {
         for k in 0..3 {
             len_sum += (vertices[t[k] as usize] - vertices[t[(k + 1) % 3] as usize]).hypot();
             len_n += 1;
         }
     }
+    len_sum / len_n.max(1) as f64
+}
+
+/// Run everything after meshing on piece `pi`: improve the coarse mesh (stage 1), plan which
+/// triangles reach a curve (2), sample the straight sides next to them (3), then emit every
+/// triangle — a fine patch, a split neighbour or the lattice triangle itself (4).
+pub fn piece(
+    garment: &Garment,
+    pi: usize,
+    pm: &PieceMesh,
+    edges: &[BoundaryEdge],
+    opts: &SixfoldOptions,
+) -> Result<PieceOutcome, SixfoldError> {
+    let coarse = improve_coarse(garment, pi, pm, opts);
+    let (vertices, triangles) = (&coarse.vertices, &coarse.triangles);
+    let coarse_uv: Vec<[Point; 3]> =
+        triangles.iter().map(|t| lattice_corners(t.map(|i| vertices[i as usize]))).collect();
+    let plan = plan_refinement(vertices, triangles, edges);
+    let mut out = FineMesh {
+        vertices: vertices.clone(),
+        triangles: Vec::with_capacity(triangles.len()),
+        uv: Vec::with_capacity(triangles.len()),
+    };
+    let sides = sample_straight_sides(vertices, triangles, &plan, &mut out.vertices);
+    let cx = PieceContext { garment, pi, pm, edges, plan: &plan, sides: &sides };
+    let mut refined_count = 0;
+    for (ti, t) in triangles.iter().enumerate() {
+        let corners = t.map(|i| vertices[i as usize]);
+        let uv = coarse_uv[ti];
+        if plan.refined[ti] {
+            refined_count += 1;
+            emit_patch(&cx, t, corners, uv, &mut out)?;
+        } else if (0..3).any(|k| plan.spacing.contains_key(&key(t[k], t[(k + 1) % 3]))) {
+            emit_split(&sides, t, corners, uv, &mut out);
+        } else {
+            out.triangles.push(*t);
+            out.uv.push(uv);
+        }
+    }
     Ok(PieceOutcome {
         param: PieceParam {
-            name: piece.name.clone(),
-            vertices: out_vertices,
-            triangles: out_triangles,
-            uv: out_uv,
+            name: garment.pieces[pi].name.clone(),
+            vertices: out.vertices,
+            triangles: out.triangles,
+            uv: out.uv,
         },
         coarse_triangles: triangles.len(),
         refined: refined_count,
-        area_mm2,
-        mean_edge_mm: len_sum / len_n.max(1) as f64,
-        distortion_meshed,
-        distortion_smoothed,
-        distortion_final,
-        alignment_before,
-        alignment_after,
+        area_mm2: coarse.distortion_final.iter().map(|d| d.1).sum(),
+        mean_edge_mm: mean_edge(vertices, triangles),
+        distortion_meshed: coarse.distortion_meshed,
+        distortion_smoothed: coarse.distortion_smoothed,
+        distortion_final: coarse.distortion_final,
+        alignment_before: coarse.alignment_before,
+        alignment_after: coarse.alignment_after,
     })
 }
 
@@ -298,23 +410,10 @@ fn split_sampled_triangle(
     ids: &[u32],
     side_of: &[[usize; 2]],
 ) -> Vec<[u32; 3]> {
-    let mut dt = DelaunayTriangulation::<Point2<f64>>::new();
-    let mut local = Vec::with_capacity(ids.len());
-    for &i in ids {
-        let p = vertices[i as usize];
-        match dt.insert(Point2::new(p.x, p.y)) {
-            Ok(h) => local.push(h.index()),
-            Err(_) => return Vec::new(),
-        }
-    }
-    let mut back = vec![usize::MAX; dt.num_vertices()];
-    for (k, &h) in local.iter().enumerate() {
-        back[h] = k;
-    }
-    let mut out: Vec<[u32; 3]> = dt
-        .inner_faces()
-        .map(|f| f.vertices().map(|v| back[v.fix().index()]))
-        .filter(|t| t.iter().all(|&k| k < ids.len()))
+    let points: Vec<Point> = ids.iter().map(|&i| vertices[i as usize]).collect();
+    let Ok(faces) = delaunay_triangles(&points) else { return Vec::new() };
+    let mut out: Vec<[u32; 3]> = faces
+        .into_iter()
         .filter(|t| {
             let on = |s: usize| t.iter().all(|&k| side_of[k].contains(&s));
             !(on(0) || on(1) || on(2))

@@ -4,11 +4,12 @@
 //! bleeding past it (concave curves).
 //!
 //! The region — a loop of the three corners and fine samples on each side, the curved sides
-//! sampled on the curve at equal arclength steps — is triangulated with spade's constrained
-//! Delaunay refinement (boundary edges kept, so every boundary vertex is one of ours). Pattern
-//! points are fixed on that loop: linear in the side parameter along the straight sides and
-//! arclength-linear along the curve, the thesis's boundary condition. The interior is the discrete
-//! harmonic extension with cotangent weights, solved by a sparse Cholesky factorisation (faer).
+//! sampled on the curve at equal arclength steps — is triangulated by `unseam_mesh`'s
+//! [`refine_polygon`] (constrained Delaunay refinement, boundary edges kept, so every boundary
+//! vertex is one of ours). Pattern points are fixed on that loop: linear in the side parameter
+//! along the straight sides and arclength-linear along the curve, the thesis's boundary condition.
+//! The interior is the discrete harmonic extension with cotangent weights, solved by the mesh
+//! crate's [`HarmonicSolver`] (its cotangents' cross products taken at each corner).
 //!
 //! Invariants: the loop must be simple and counter-clockwise, otherwise [`PatchError::NotSimple`]
 //! (the caller refines its boundary sampling); every output triangle is counter-clockwise in mm
@@ -16,16 +17,10 @@
 //! Delaunay triangulation are locally Delaunay, so interior cotangent weights are ≥ 0 and the
 //! harmonic map obeys the discrete maximum principle onto the convex lattice triangle.
 
-use faer::linalg::solvers::Solve;
-use faer::sparse::{SparseColMat, Triplet};
-use faer::{Mat, Side};
-use spade::{
-    AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation,
-};
-use std::collections::HashSet;
 use unseam_geom::{
     Orientation, Point, Vec2, orient2d, point_in_polygon, polygon_signed_area, segments_cross,
 };
+use unseam_mesh::{CrossAt, HarmonicSolver, MeshError, refine_polygon};
 
 /// Fine samples strictly inside one side of a coarse triangle, from corner k to corner k + 1.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -171,68 +166,11 @@ fn triangulate_region(
     loop_xy: &[Point],
     guards: &[Point],
 ) -> Result<(Vec<[u32; 3]>, Vec<Point>), PatchError> {
-    let n = loop_xy.len();
-    let mut cdt = ConstrainedDelaunayTriangulation::<Point2<f64>>::new();
-    let mut handles = Vec::with_capacity(n);
-    for p in loop_xy {
-        let h = cdt
-            .insert(Point2::new(p.x, p.y))
-            .map_err(|e| PatchError::Solve(format!("cannot insert a loop vertex: {e:?}")))?;
-        handles.push(h);
+    match refine_polygon(loop_xy, guards, FINE_MIN_ANGLE_DEG, 20 * loop_xy.len()) {
+        Ok(r) => Ok((r.triangles, r.vertices)),
+        Err(MeshError::PolygonNotSimple(_)) => Err(PatchError::NotSimple),
+        Err(e) => Err(PatchError::Solve(e.to_string())),
     }
-    // A simple loop has distinct vertices, so spade returns one new handle per insertion, in order.
-    if handles.iter().enumerate().any(|(i, h)| h.index() != i) {
-        return Err(PatchError::NotSimple);
-    }
-    for g in guards {
-        cdt.insert(Point2::new(g.x, g.y))
-            .map_err(|e| PatchError::Solve(format!("cannot insert a guard point: {e:?}")))?;
-    }
-    for i in 0..n {
-        if !cdt.can_add_constraint(handles[i], handles[(i + 1) % n]) {
-            return Err(PatchError::NotSimple);
-        }
-        cdt.add_constraint(handles[i], handles[(i + 1) % n]);
-    }
-    let params = RefinementParameters::<f64>::new()
-        .exclude_outer_faces(true)
-        .keep_constraint_edges()
-        .with_angle_limit(AngleLimit::from_deg(FINE_MIN_ANGLE_DEG))
-        .with_max_additional_vertices(20 * n);
-    let result = cdt.refine(params);
-    let excluded: HashSet<_> = result.excluded_faces.iter().copied().collect();
-    let vertices: Vec<Point> =
-        cdt.vertices().map(|v| Point::new(v.position().x, v.position().y)).collect();
-    let mut triangles: Vec<[u32; 3]> = cdt
-        .inner_faces()
-        .filter(|f| !excluded.contains(&f.fix()))
-        .map(|f| f.vertices().map(|v| v.fix().index() as u32))
-        .filter(|t| {
-            orient2d(vertices[t[0] as usize], vertices[t[1] as usize], vertices[t[2] as usize])
-                == Orientation::Left
-        })
-        .collect();
-    // Canonical order (spade's face order is deterministic, but make the output independent of it).
-    triangles.sort_unstable();
-    Ok((triangles, vertices))
-}
-
-/// Cotangent weights ½(cot α + cot β) per undirected edge, accumulated per triangle corner.
-fn cotan_weights(vertices: &[Point], triangles: &[[u32; 3]]) -> Vec<(u32, u32, f64)> {
-    let mut w = Vec::with_capacity(3 * triangles.len());
-    for t in triangles {
-        for k in 0..3 {
-            let (i, j, l) = (t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
-            let (p, a, b) = (vertices[i as usize], vertices[j as usize], vertices[l as usize]);
-            // cot of the angle at p, opposite edge (j, l): (a−p)·(b−p) / |(a−p)×(b−p)|.
-            let (u, v) = (a - p, b - p);
-            let cross = u.cross(v).abs();
-            if cross > 0.0 {
-                w.push((j, l, 0.5 * u.dot(v) / cross));
-            }
-        }
-    }
-    w
 }
 
 /// Harmonic extension of the loop values into the interior vertices (indices ≥ loop length).
@@ -242,39 +180,15 @@ fn harmonic_extension(
     loop_uv: &[Point],
 ) -> Result<Vec<Point>, PatchError> {
     let m = loop_uv.len();
-    let n_int = vertices.len() - m;
-    let mut uv: Vec<Point> = loop_uv.to_vec();
-    uv.resize(vertices.len(), Point::ZERO);
-    if n_int == 0 {
-        return Ok(uv);
+    if vertices.len() == m {
+        return Ok(loop_uv.to_vec());
     }
-    let mut trips = Vec::new();
-    let mut rhs = Mat::<f64>::zeros(n_int, 2);
-    for (a, b, w) in cotan_weights(vertices, triangles) {
-        for (i, j) in [(a as usize, b as usize), (b as usize, a as usize)] {
-            if i < m {
-                continue;
-            }
-            let ii = i - m;
-            trips.push(Triplet::new(ii, ii, w));
-            if j < m {
-                rhs[(ii, 0)] += w * loop_uv[j].x;
-                rhs[(ii, 1)] += w * loop_uv[j].y;
-            } else {
-                trips.push(Triplet::new(ii, j - m, -w));
-            }
-        }
-    }
-    let a = SparseColMat::<usize, f64>::try_new_from_triplets(n_int, n_int, &trips)
-        .map_err(|e| PatchError::Solve(format!("{e:?}")))?;
-    let llt = a.sp_cholesky(Side::Lower).map_err(|e| PatchError::Solve(format!("{e:?}")))?;
-    llt.solve_in_place(rhs.as_mut());
-    for i in 0..n_int {
-        let p = Point::new(rhs[(i, 0)], rhs[(i, 1)]);
-        if !(p.x.is_finite() && p.y.is_finite()) {
-            return Err(PatchError::Solve("non-finite pattern point".into()));
-        }
-        uv[m + i] = p;
+    let fixed: Vec<u32> = (0..m as u32).collect();
+    let solver = HarmonicSolver::with_cross(vertices, triangles, &fixed, CrossAt::EachCorner)
+        .map_err(|e| PatchError::Solve(e.to_string()))?;
+    let uv = solver.solve_points(loop_uv).map_err(|e| PatchError::Solve(e.to_string()))?;
+    if uv.iter().any(|p| !(p.x.is_finite() && p.y.is_finite())) {
+        return Err(PatchError::Solve("non-finite pattern point".into()));
     }
     Ok(uv)
 }
