@@ -14,26 +14,33 @@ use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 use unseam_io::Manifest;
 
-/// `unseam run` arguments of a small, fast run (tshirt, p6m, sixfold, 20 dpi) into `out`.
-fn run_args(garment: &str, tile_mm: &str, out: &Path) -> Vec<OsString> {
+/// Settings of the earlier run in the kill test: the defaults (60 mm tile, 10 mm allowance).
+const OLD: &[&str] = &[];
+/// Settings of the later run: another allowance, so every piece image and job.toml differ.
+const NEW: &[&str] = &["--allowance-mm", "5"];
+
+/// `unseam run` arguments of a small, fast run (GarmentCode `garment`, p6m, sixfold, 20 dpi)
+/// with `settings` into `out`.
+fn run_args(garment: &str, settings: &[&str], out: &Path) -> Vec<OsString> {
     let g = data(&format!("garmentcode/{garment}.json"));
     let mut a: Vec<OsString> = vec!["run".into(), g.into()];
-    for s in ["--pattern", "builtin:p6m", "--tile-mm", tile_mm, "--dpi", "20", "-q", "-o"] {
+    for s in ["--pattern", "builtin:p6m", "--dpi", "20", "-q"].iter().chain(settings) {
         a.push(s.into());
     }
+    a.push("-o".into());
     a.push(out.into());
     a
 }
 
-fn run_into(garment: &str, tile_mm: &str, out: &Path) -> Output {
-    let o = unseam(run_args(garment, tile_mm, out));
+fn run_into(garment: &str, settings: &[&str], out: &Path) -> Output {
+    let o = unseam(run_args(garment, settings, out));
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     o
 }
 
-fn spawn_run(garment: &str, tile_mm: &str, out: &Path) -> Child {
+fn spawn_run(garment: &str, settings: &[&str], out: &Path) -> Child {
     Command::new(env!("CARGO_BIN_EXE_unseam"))
-        .args(run_args(garment, tile_mm, out))
+        .args(run_args(garment, settings, out))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -88,7 +95,7 @@ fn assert_check(dir: &Path, code: i32, needles: &[&str]) {
 
 fn good_run(test: &str) -> PathBuf {
     let out = temp_dir(test).join("good");
-    run_into("tshirt", "60", &out);
+    run_into("tshirt", OLD, &out);
     assert_check(&out, 0, &["ok: every seam within"]);
     out
 }
@@ -198,7 +205,7 @@ fn malformed_files_exit_2_naming_the_file_and_the_field() {
         let end = at + t[at..].find(',').unwrap_or(0);
         format!("{}NaN{}", &t[..at], &t[end..])
     });
-    assert_check(&nan, 2, &["parameterization.json: field `pieces[0].uv[0][0]`"]);
+    assert_check(&nan, 2, &["parameterization.json: field `pieces[0].uv[0][0][0]`"]);
     let cut = with("cut", "parameterization.json", &|t| t[..t.len() / 2].to_string());
     assert_check(&cut, 2, &["parameterization.json: field `pieces["]);
     let manifest = with("bad-manifest", "manifest.json", &|t| t.replace("\"files\"", "\"filez\""));
@@ -208,23 +215,23 @@ fn malformed_files_exit_2_naming_the_file_and_the_field() {
     assert_check(&sha, 2, &["manifest.json: field `files.", ".sha256`: must be 64 hex digits"]);
 }
 
-/// The files of a run folder, as the manifest lists them, and its parameterization's bytes.
+/// The files of a run folder, as the manifest lists them, and its job.toml's bytes.
 fn state(dir: &Path) -> (Vec<String>, Vec<u8>) {
     let files = Manifest::read(dir)
         .ok()
         .flatten()
         .map(|m| m.files().keys().cloned().collect())
         .unwrap_or_default();
-    (files, std::fs::read(dir.join("parameterization.json")).unwrap_or_default())
+    (files, std::fs::read(dir.join("job.toml")).unwrap_or_default())
 }
 
 #[test]
 fn a_run_killed_at_any_moment_leaves_the_old_run_or_the_new_one() {
     let base = temp_dir("kill");
     let (old_dir, new_dir, out) = (base.join("old"), base.join("new"), base.join("out"));
-    run_into("tshirt", "60", &old_dir);
+    run_into("tshirt", OLD, &old_dir);
     let t0 = Instant::now();
-    run_into("tshirt", "45", &new_dir);
+    run_into("tshirt", NEW, &new_dir);
     let full = t0.elapsed();
     let (old, new) = (state(&old_dir), state(&new_dir));
     assert_ne!(old.1, new.1);
@@ -236,7 +243,7 @@ fn a_run_killed_at_any_moment_leaves_the_old_run_or_the_new_one() {
         seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
         let jitter = 0.8 + 0.4 * ((seed >> 33) as f64 / (1u64 << 31) as f64);
         let delay = full.mul_f64((i as f64 + 0.5) / 10.0 * jitter);
-        let mut child = spawn_run("tshirt", "45", &out);
+        let mut child = spawn_run("tshirt", NEW, &out);
         std::thread::sleep(delay);
         let _ = child.kill(); // SIGKILL
         let status = child.wait().unwrap_or_else(|e| panic!("{e}"));
@@ -257,7 +264,7 @@ fn a_run_killed_at_any_moment_leaves_the_old_run_or_the_new_one() {
     assert!(outcomes.contains(&"old"), "{outcomes:?}");
     // What the killed runs left beside the folder (staging folders, a stale lock) goes with the
     // next run, which says it broke the lock.
-    run_into("tshirt", "45", &out);
+    run_into("tshirt", NEW, &out);
     assert_eq!(state(&out), new);
     let names: Vec<String> = std::fs::read_dir(&base)
         .unwrap_or_else(|e| panic!("{e}"))
@@ -270,7 +277,7 @@ fn a_run_killed_at_any_moment_leaves_the_old_run_or_the_new_one() {
 #[test]
 fn of_two_concurrent_runs_into_one_folder_one_wins_and_the_other_exits_2() {
     let out = temp_dir("concurrent").join("out");
-    let (a, b) = (spawn_run("tshirt", "60", &out), spawn_run("pants", "60", &out));
+    let (a, b) = (spawn_run("tshirt", OLD, &out), spawn_run("pants", OLD, &out));
     let (pa, pb) = (a.id(), b.id());
     let (oa, ob) = (
         a.wait_with_output().unwrap_or_else(|e| panic!("{e}")),
@@ -293,8 +300,8 @@ fn of_two_concurrent_runs_into_one_folder_one_wins_and_the_other_exits_2() {
 #[test]
 fn a_rerun_with_another_garment_leaves_none_of_the_old_files() {
     let out = temp_dir("rerun").join("out");
-    run_into("tshirt", "60", &out);
-    let o = run_into("pants", "60", &out);
+    run_into("tshirt", OLD, &out);
+    let o = run_into("pants", OLD, &out);
     let files = state(&out).0;
     assert!(files.iter().all(|f| !f.contains("torso") && !f.contains("sleeve")), "{files:?}");
     assert!(files.iter().any(|f| f.starts_with("pieces/pant_")), "{files:?}");
@@ -313,7 +320,7 @@ fn a_stale_lock_is_broken_with_a_message() {
     let _ = dead.wait();
     std::fs::write(base.join(".out.unseam-lock"), format!("pid {pid}\nstart 1\n"))
         .unwrap_or_else(|e| panic!("{e}"));
-    let o = run_into("tshirt", "60", &base.join("out"));
+    let o = run_into("tshirt", OLD, &base.join("out"));
     assert!(stderr(&o).contains("removed the stale lock"), "{}", stderr(&o));
     assert!(stderr(&o).contains(&format!("of process {pid}")), "{}", stderr(&o));
     assert!(!base.join(".out.unseam-lock").exists());
@@ -324,7 +331,7 @@ fn refusals_come_before_any_work_and_leave_the_folder_as_it_was() {
     let good = good_run("refusals");
     let before = state(&good);
     let started = Instant::now();
-    let mut args = run_args("tshirt", "60", &good);
+    let mut args = run_args("tshirt", OLD, &good);
     args[3] = good.join("preview.png").into(); // --pattern OUT/preview.png
     let o = unseam(args);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
@@ -353,7 +360,7 @@ fn refusals_come_before_any_work_and_leave_the_folder_as_it_was() {
     let foreign = good.with_file_name("letters");
     std::fs::create_dir_all(&foreign).unwrap_or_default();
     std::fs::write(foreign.join("keep.txt"), b"mine").unwrap_or_default();
-    let o = unseam(run_args("tshirt", "60", &foreign));
+    let o = unseam(run_args("tshirt", OLD, &foreign));
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("not an unseam run"), "{}", stderr(&o));
     assert_eq!(std::fs::read(foreign.join("keep.txt")).unwrap_or_default(), b"mine");

@@ -446,8 +446,8 @@ fn demo_writes_the_files_and_says_what_to_open() {
     assert!(out.join("preview.png").is_file() && out.join("layout.pdf").is_file());
 }
 
-/// Every file of a run with marks, except the two that hold wall times (report.json,
-/// report.html), is byte-identical with 1 and with 3 worker threads: bands, pieces and output
+/// Every file of a run with marks, except the three that hold wall times (report.json,
+/// report.html, and manifest.json with their hashes), is byte-identical with 1 and with 3 worker threads: bands, pieces and output
 /// stages run in parallel, but no byte depends on the schedule.
 #[test]
 fn outputs_do_not_depend_on_the_thread_count() {
@@ -473,7 +473,9 @@ fn outputs_do_not_depend_on_the_thread_count() {
                 stack.push(name);
                 continue;
             }
-            if name == Path::new("report.json") || name == Path::new("report.html") {
+            // The manifest holds report.json's hash, so the wall times too.
+            if ["report.json", "report.html", "manifest.json"].iter().any(|n| name == Path::new(n))
+            {
                 continue;
             }
             let a = std::fs::read(one.join(&name)).expect("one thread");

@@ -4,7 +4,8 @@
 //! is not taken for the holder. Dropping the [`FolderLock`] removes the file.
 //!
 //! A lock whose holder is gone (killed, crashed) is stale: the next taker removes it and says so
-//! ([`StaleLock`]). Liveness is known on Linux (`/proc`); elsewhere a lock is always taken as
+//! ([`StaleLock`]). A lock file without a pid yet is being written by its creator and is waited
+//! for briefly (a process killed right after creating it leaves one that goes stale in 2 s). Liveness is known on Linux (`/proc`); elsewhere a lock is always taken as
 //! live, and the error says which file to delete.
 
 use crate::IoError;
@@ -12,6 +13,7 @@ use std::ffi::OsStr;
 use std::fs::OpenOptions;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 /// Held while a process writes into an output folder.
 #[derive(Debug)]
@@ -89,6 +91,29 @@ fn start_time(pid: u32) -> Option<u64> {
     after.split_whitespace().nth(19)?.parse().ok()
 }
 
+/// How long a lock file without a holder's pid counts as being written (its creator is between
+/// `create_new` and writing the pid) rather than stale.
+const BEING_WRITTEN: Duration = Duration::from_secs(2);
+
+/// The lock file's text and holder. A file without a pid that is younger than
+/// [`BEING_WRITTEN`] is read again until its creator has written the pid.
+fn read_holder(path: &Path) -> (String, Option<Holder>) {
+    let started = Instant::now();
+    loop {
+        let text = std::fs::read_to_string(path).unwrap_or_default();
+        let holder = Holder::parse(&text);
+        let young = std::fs::metadata(path)
+            .and_then(|m| m.modified())
+            .ok()
+            .and_then(|t| t.elapsed().ok())
+            .is_some_and(|age| age < BEING_WRITTEN);
+        if holder.is_some() || !young || started.elapsed() > BEING_WRITTEN {
+            return (text, holder);
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 /// The lock file of output folder `name` in `parent`.
 pub(crate) fn lock_path(parent: &Path, name: &OsStr) -> PathBuf {
     parent.join(crate::staged::sibling(name, ".unseam-lock"))
@@ -114,8 +139,7 @@ impl FolderLock {
                     return Ok((FolderLock { path }, stale));
                 }
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                    let text = std::fs::read_to_string(&path).unwrap_or_default();
-                    let holder = Holder::parse(&text);
+                    let (text, holder) = read_holder(&path);
                     match holder {
                         Some(h) if h.alive() => {
                             return Err(IoError::Locked {

@@ -132,10 +132,14 @@ pub fn check_integrity(
 ) -> Vec<Violation> {
     let mut found = piece_set(garment, param);
     for pm in &metrics.pieces {
-        if !((pm.coverage - 1.0).abs() <= MAX_COVERAGE_ERROR) {
+        // Written so that NaN fails too.
+        let covered = (pm.coverage - 1.0).abs() <= MAX_COVERAGE_ERROR;
+        let on_outline =
+            pm.curve_to_mesh_mm <= MAX_BOUNDARY_MM && pm.mesh_to_curve_mm <= MAX_BOUNDARY_MM;
+        if !covered {
             found.push(Violation::Coverage { piece: pm.name.clone(), coverage: pm.coverage });
         }
-        if !(pm.curve_to_mesh_mm.max(pm.mesh_to_curve_mm) <= MAX_BOUNDARY_MM) {
+        if !on_outline {
             found.push(Violation::Boundary {
                 piece: pm.name.clone(),
                 curve_to_mesh_mm: pm.curve_to_mesh_mm,
@@ -178,7 +182,8 @@ fn orientation(param: &Parameterization) -> Vec<Violation> {
             let bad: Vec<usize> = (0..p.triangles.len())
                 .filter(|&t| {
                     let [a, b, c] = p.triangle_xy(t);
-                    !((b - a).cross(c - a) > 0.0)
+                    let ccw = (b - a).cross(c - a) > 0.0;
+                    !ccw
                 })
                 .collect();
             let first = *bad.first()?;
