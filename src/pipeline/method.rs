@@ -31,7 +31,7 @@ pub fn parameterize(
     match name {
         "naive" => {
             let mesh = unseam_mesh::mesh_garment(garment, &unseam_mesh::MeshOptions::default())?;
-            Ok((unseam_methods::naive::naive(garment, &mesh, group, tile_mm), Vec::new()))
+            Ok((unseam_methods::naive::naive(garment, &mesh, group, tile_mm)?, Vec::new()))
         }
         "sixfold" => {
             let opts = unseam_methods::sixfold::SixfoldOptions::default();

@@ -221,7 +221,7 @@ fn three_d_files(plan: &Plan, stages: &Stages) -> StageFiles {
     let (ctx, job, out, prepared) = (plan.ctx, plan.ctx.job, &plan.out, &plan.prepared);
     let mut files = Vec::new();
     let s = stages.start("3d", 0);
-    let mesh_of = |name: &str| ctx.param.pieces.iter().find(|p| p.name == name);
+    let mesh_of = |name: &str| ctx.param.piece(name);
     let mut export = Vec::new();
     for (i, p) in prepared.iter().enumerate() {
         let mesh = mesh_of(&p.name).context("a piece without a mesh")?;
@@ -235,7 +235,7 @@ fn three_d_files(plan: &Plan, stages: &Stages) -> StageFiles {
     let (obj, mtl) = render::garment_obj(&export, "garment.mtl");
     files.push(out.put("garment.obj", obj.as_bytes())?);
     files.push(out.put("garment.mtl", mtl.as_bytes())?);
-    let textures: Vec<Result<(render::PieceFrame, Vec<u8>)>> = ctx
+    let textures: Vec<Result<(unseam_param::PieceFrame, Vec<u8>)>> = ctx
         .garment
         .pieces
         .par_iter()
@@ -243,7 +243,7 @@ fn three_d_files(plan: &Plan, stages: &Stages) -> StageFiles {
         .map(|(i, gp)| {
             let f = prepared[i].frame;
             let longest_mm = f.width_mm().max(f.height_mm());
-            let dpi = job.dpi.min(TEXTURE_MAX_PX * render::MM_PER_INCH / longest_mm);
+            let dpi = job.dpi.min(TEXTURE_MAX_PX * unseam_param::MM_PER_INCH / longest_mm);
             let o = render::RasterOptions { dpi, ..plan.opts };
             let mesh = mesh_of(&gp.name).context("a piece without a mesh")?;
             let tp = render::prepare_piece(mesh, gp.bounding_box(), &o)?;
@@ -255,7 +255,7 @@ fn three_d_files(plan: &Plan, stages: &Stages) -> StageFiles {
             Ok((tp.frame, png))
         })
         .collect();
-    let textures: Vec<(render::PieceFrame, Vec<u8>)> =
+    let textures: Vec<(unseam_param::PieceFrame, Vec<u8>)> =
         textures.into_iter().collect::<Result<_>>()?;
     let glb_pieces: Vec<render::GlbPiece> = export
         .iter()

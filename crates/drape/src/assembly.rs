@@ -8,7 +8,7 @@
 //! vertex k (k = 0..=n, the last being the next segment's first vertex), on side b the vertex
 //! n − k from b's start (b runs backwards), or k for a `same_direction` seam.
 //!
-//! **Texture coordinates** come from the piece image's frame (`unseam_render::PieceFrame`): a
+//! **Texture coordinates** come from the piece image's frame (`unseam_param::PieceFrame`): a
 //! vertex's uv is its position in the picture, u to the right, v down from the top (glTF), the
 //! same rule as the run's `garment.glb` (`PieceFrame::texcoord` with v flipped).
 //!

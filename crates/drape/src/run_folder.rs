@@ -4,7 +4,7 @@
 //!
 //! The piece image's frame is recomputed exactly as the run made it: the bounding box of the
 //! piece's exact curves and its parameterization mesh, grown by the allowance, at the dpi
-//! (`unseam_render::PieceFrame::around`). The decoded PNG must have that size — otherwise the
+//! (`unseam_param::PieceFrame::around`). The decoded PNG must have that size — otherwise the
 //! folder's files do not belong together, and the error says so. Textures are kept at most
 //! [`TEXTURE_MAX_PX`] on their long side (area-averaged), like `garment.glb`'s.
 
@@ -13,7 +13,7 @@ use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use unseam_garment::Garment;
 use unseam_param::Parameterization;
-use unseam_render::PieceFrame;
+use unseam_param::PieceFrame;
 
 /// Longest side of a texture kept for the glb and the renders, px.
 pub const TEXTURE_MAX_PX: u32 = 1024;
@@ -101,7 +101,7 @@ pub fn read_run_folder(dir: &Path) -> Result<RunFolder, DrapeError> {
             content_err(&param_path, format!("has no piece '{}' of the garment", piece.name))
         })?;
         let (mut lo, mut hi) = piece.bounding_box();
-        for v in &mesh.vertices {
+        for v in mesh.vertices() {
             lo = kurbo::Point::new(lo.x.min(v.x), lo.y.min(v.y));
             hi = kurbo::Point::new(hi.x.max(v.x), hi.y.max(v.y));
         }

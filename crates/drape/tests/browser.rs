@@ -26,8 +26,9 @@ use unseam_drape::glb::garment3d_glb;
 use unseam_drape::placement::start_positions;
 use unseam_drape::viewer::{BACKGROUND_RGB, drape_html};
 use unseam_drape::{SewnGarment, SewnPiece};
+use unseam_param::PieceFrame;
 use unseam_param::PieceParam;
-use unseam_render::{ExportPiece, GlbPiece, PieceFrame, encode_png, garment_glb, pack};
+use unseam_render::{ExportPiece, GlbPiece, encode_png, garment_glb, pack};
 
 /// Rows at the top (title) and bottom (status line) of the 800 × 600 screenshot that hold text.
 const TEXT_ROWS: u32 = 44;
@@ -110,11 +111,10 @@ fn flat_glb(t: &Tshirt) -> Vec<u8> {
         .pieces
         .iter()
         .zip(&t.mesh.pieces)
-        .map(|(piece, m)| PieceParam {
-            name: piece.name.clone(),
-            vertices: m.vertices.clone(),
-            triangles: m.triangles.clone(),
-            uv: m.triangles.iter().map(|tri| tri.map(|i| m.vertices[i as usize])).collect(),
+        .map(|(piece, m)| {
+            let uv = m.triangles.iter().map(|tri| tri.map(|i| m.vertices[i as usize])).collect();
+            PieceParam::new(piece.name.clone(), m.vertices.clone(), m.triangles.clone(), uv)
+                .expect("a valid piece")
         })
         .collect();
     let boxes: Vec<(String, f64, f64)> = t

@@ -62,7 +62,7 @@ fn figure(name: &str, tile_mm: f64) -> Result<(), String> {
         let o = offsets[pi];
         Point::new((o.x + p.x) * px_per_mm, (o.y - p.y) * px_per_mm)
     };
-    for (pi, pp) in r.parameterization.pieces.iter().enumerate() {
+    for (pi, pp) in r.parameterization.pieces().iter().enumerate() {
         fill_checker(&mut pix, pp, &|p| to_px(pi, p));
         draw_cuts(&mut pix, pp, &|p| to_px(pi, p));
     }
@@ -76,9 +76,9 @@ fn figure(name: &str, tile_mm: f64) -> Result<(), String> {
 fn fill_checker(pix: &mut Pixmap, pp: &PieceParam, to_px: &dyn Fn(Point) -> Point) {
     let (w, h) = (pix.width() as i64, pix.height() as i64);
     let data = pix.data_mut();
-    for (t, tri) in pp.triangles.iter().enumerate() {
-        let p = tri.map(|i| to_px(pp.vertices[i as usize]));
-        let uv = pp.uv[t];
+    for (t, tri) in pp.triangles().iter().enumerate() {
+        let p = tri.map(|i| to_px(pp.vertices()[i as usize]));
+        let uv = pp.uv()[t];
         let area = (p[1] - p[0]).cross(p[2] - p[0]);
         if area.abs() < 1e-12 {
             continue;
@@ -120,7 +120,7 @@ fn fill_checker(pix: &mut Pixmap, pp: &PieceParam, to_px: &dyn Fn(Point) -> Poin
 /// Interior edges whose two triangles disagree on the shared vertices' pattern points.
 fn draw_cuts(pix: &mut Pixmap, pp: &PieceParam, to_px: &dyn Fn(Point) -> Point) {
     let mut edges: Vec<(u32, u32, usize, usize, usize)> = Vec::new();
-    for (t, tri) in pp.triangles.iter().enumerate() {
+    for (t, tri) in pp.triangles().iter().enumerate() {
         for c in 0..3 {
             let (a, b) = (tri[c], tri[(c + 1) % 3]);
             if a < b {
@@ -137,11 +137,11 @@ fn draw_cuts(pix: &mut Pixmap, pp: &PieceParam, to_px: &dyn Fn(Point) -> Point) 
     while i < edges.len() {
         let e = edges[i];
         let paired = i + 1 < edges.len() && (edges[i + 1].0, edges[i + 1].1) == (e.0, e.1);
-        let (a, b) = (to_px(pp.vertices[e.0 as usize]), to_px(pp.vertices[e.1 as usize]));
+        let (a, b) = (to_px(pp.vertices()[e.0 as usize]), to_px(pp.vertices()[e.1 as usize]));
         if paired {
             let f = edges[i + 1];
-            let same = (pp.uv[e.2][e.3] - pp.uv[f.2][f.3]).hypot() < 1e-9
-                && (pp.uv[e.2][e.4] - pp.uv[f.2][f.4]).hypot() < 1e-9;
+            let same = (pp.uv()[e.2][e.3] - pp.uv()[f.2][f.3]).hypot() < 1e-9
+                && (pp.uv()[e.2][e.4] - pp.uv()[f.2][f.4]).hypot() < 1e-9;
             if !same {
                 pb.move_to(a.x as f32, a.y as f32);
                 pb.line_to(b.x as f32, b.y as f32);

@@ -15,7 +15,7 @@
 
 use unseam_garment::Garment;
 use unseam_mesh::GarmentMesh;
-use unseam_param::{Parameterization, PieceParam};
+use unseam_param::{MethodName, ParamError, Parameterization, PieceParam};
 use unseam_wallpaper::Group;
 
 /// Gap between neighbouring pieces on the yardage, mm.
@@ -27,7 +27,7 @@ pub fn naive(
     mesh: &GarmentMesh,
     group: &Group,
     tile_mm: f64,
-) -> Parameterization {
+) -> Result<Parameterization, ParamError> {
     let mut cursor = 0.0;
     let pieces = garment
         .pieces
@@ -45,19 +45,8 @@ pub fn naive(
                     t.map(|i| ((pm.vertices[i as usize] + offset).to_vec2() / tile_mm).to_point())
                 })
                 .collect();
-            PieceParam {
-                name: piece.name.clone(),
-                vertices: pm.vertices.clone(),
-                triangles: pm.triangles.clone(),
-                uv,
-            }
+            PieceParam::new(piece.name.clone(), pm.vertices.clone(), pm.triangles.clone(), uv)
         })
-        .collect();
-    Parameterization {
-        method: "naive".into(),
-        group: group.name,
-        lattice: group.lattice,
-        tile_mm,
-        pieces,
-    }
+        .collect::<Result<Vec<_>, _>>()?;
+    Parameterization::new(MethodName::Naive, group.name, group.lattice, tile_mm, pieces)
 }

@@ -46,9 +46,9 @@ fn tile_for(g: &Garment, tiles: f64) -> f64 {
 /// Area-weighted 5th and 95th percentile of the per-triangle print scale (1 = nominal tile size).
 fn scale_p05_p95(p: &unseam_param::Parameterization) -> (f64, f64) {
     let mut v: Vec<(f64, f64)> = p
-        .pieces
+        .pieces()
         .iter()
-        .flat_map(|piece| triangle_distortion(piece, p.tile_mm))
+        .flat_map(|piece| triangle_distortion(piece, p.tile_mm()))
         .filter(|d| d.scale.is_finite() && d.area_mm2 > 0.0)
         .map(|d| (d.scale, d.area_mm2))
         .collect();
@@ -125,7 +125,7 @@ fn measurement_table() {
                         continue;
                     }
                 };
-                let naive = naive(&g, &mesh, &grp, tile);
+                let naive = naive(&g, &mesh, &grp, tile).unwrap();
                 let (ct, cf, cn) = (
                     cell(&g, &t.parameterization, &grp),
                     cell(&g, &f.parameterization, &grp),

@@ -97,7 +97,7 @@ fn naive_row(name: &str, group: GroupName, tile_mm: f64) -> String {
         Ok(m) => m,
         Err(e) => panic!("{name}: {e}"),
     };
-    let p = naive(&g, &mesh, &group, tile_mm);
+    let p = naive(&g, &mesh, &group, tile_mm).unwrap();
     let m = evaluate(&g, &p, &group);
     let o = &m.overall;
     format!(
@@ -229,9 +229,9 @@ fn seam_grading_figures() {
         let opts = SixfoldOptions { seam_stagger: stagger, ..SixfoldOptions::default() };
         let r = sixfold(&g, &group, 60.0, &opts).map_err(|e| e.to_string()).expect("runs");
         let pi = g.pieces.iter().position(|p| p.name == "left_btorso").expect("piece");
-        let pp = &r.parameterization.pieces[pi];
-        let (mut lo, mut hi) = (pp.vertices[0], pp.vertices[0]);
-        for p in &pp.vertices {
+        let pp = &r.parameterization.pieces()[pi];
+        let (mut lo, mut hi) = (pp.vertices()[0], pp.vertices()[0]);
+        for p in pp.vertices() {
             lo = unseam_geom::Point::new(lo.x.min(p.x), lo.y.min(p.y));
             hi = unseam_geom::Point::new(hi.x.max(p.x), hi.y.max(p.y));
         }
@@ -241,11 +241,11 @@ fn seam_grading_figures() {
              <rect width='100%' height='100%' fill='white'/>"
         );
         let xy = |p: unseam_geom::Point| (p.x - lo.x + 10.0, hi.y - p.y + 10.0);
-        for t in &pp.triangles {
+        for t in pp.triangles() {
             let pts: Vec<String> = t
                 .iter()
                 .map(|&i| {
-                    let (x, y) = xy(pp.vertices[i as usize]);
+                    let (x, y) = xy(pp.vertices()[i as usize]);
                     format!("{x:.2},{y:.2}")
                 })
                 .collect();

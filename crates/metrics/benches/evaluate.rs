@@ -14,7 +14,7 @@ fn bench(c: &mut Criterion) {
     let mesh = unseam_mesh::mesh_garment(&garment, &unseam_mesh::MeshOptions::default())
         .expect("tshirt meshes");
     let group = Group::new(GroupName::P6m);
-    let param = unseam_methods::naive::naive(&garment, &mesh, &group, 40.0);
+    let param = unseam_methods::naive::naive(&garment, &mesh, &group, 40.0).expect("naive");
     c.bench_function("evaluate tshirt naive", |b| b.iter(|| evaluate(&garment, &param, &group)));
     let metrics = evaluate(&garment, &param, &group);
     let tile = Tile::builtin("builtin:p6m").expect("built-in tile");

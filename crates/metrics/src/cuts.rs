@@ -1,6 +1,7 @@
 //! Continuity of the print *inside* a piece, across mesh edges where the two triangles carry
 //! different pattern points for the vertices they share (cuts: sixfold's per-triangle tiles,
-//! crossfield's patch boundaries). Computed from the parameterization alone.
+//! crossfield's patch boundaries). Computed from the parameterization alone: the interior edges
+//! are those of the piece's [`Topology`](unseam_param::Topology).
 //!
 //! For an interior edge (v0, v1) with triangles t and t′: the element g of the group that best
 //! aligns t′'s pattern point with t's at a generic point of the edge (fraction 0.2917 from v0, so
@@ -23,28 +24,12 @@ pub struct CutContinuity {
 
 /// Measure the cuts of one piece.
 pub fn cut_continuity(piece: &PieceParam, group: &Group, tile_mm: f64) -> CutContinuity {
-    // (min vertex, max vertex, triangle, local corner of min vertex, local corner of max vertex)
-    let mut edges: Vec<(u32, u32, usize, usize, usize)> =
-        Vec::with_capacity(3 * piece.triangles.len());
-    for (t, tri) in piece.triangles.iter().enumerate() {
-        for c in 0..3 {
-            let (a, b) = (tri[c], tri[(c + 1) % 3]);
-            if a < b {
-                edges.push((a, b, t, c, (c + 1) % 3));
-            } else {
-                edges.push((b, a, t, (c + 1) % 3, c));
-            }
-        }
-    }
-    edges.sort_unstable();
     let mut out = CutContinuity::default();
-    for w in edges.windows(2) {
-        let (e, f) = (w[0], w[1]);
-        if (e.0, e.1) != (f.0, f.1) {
-            continue;
-        }
-        let (u0, u1) = (piece.uv[e.2][e.3], piece.uv[e.2][e.4]);
-        let (w0, w1) = (piece.uv[f.2][f.3], piece.uv[f.2][f.4]);
+    for edge in piece.topology().interior() {
+        let ([t0, t1], [c0, c1]) = (edge.triangles, edge.corners);
+        let (uv0, uv1) = (piece.uv()[t0 as usize], piece.uv()[t1 as usize]);
+        let (u0, u1) = (uv0[c0[0] as usize], uv0[c0[1] as usize]);
+        let (w0, w1) = (uv1[c1[0] as usize], uv1[c1[1] as usize]);
         if (u0 - w0).hypot() < 1e-12 && (u1 - w1).hypot() < 1e-12 {
             continue;
         }
@@ -64,17 +49,18 @@ mod tests {
     use unseam_wallpaper::GroupName;
 
     fn two_triangles(uv2: [Point; 3]) -> PieceParam {
-        PieceParam {
-            name: "p".into(),
-            vertices: vec![
+        PieceParam::new(
+            "p",
+            vec![
                 Point::new(0.0, 0.0),
                 Point::new(1.0, 0.0),
                 Point::new(0.0, 1.0),
                 Point::new(1.0, 1.0),
             ],
-            triangles: vec![[0, 1, 2], [1, 3, 2]],
-            uv: vec![[Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(0.0, 1.0)], uv2],
-        }
+            vec![[0, 1, 2], [1, 3, 2]],
+            vec![[Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(0.0, 1.0)], uv2],
+        )
+        .expect("valid")
     }
 
     #[test]

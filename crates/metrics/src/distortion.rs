@@ -29,11 +29,11 @@ pub struct TriangleDistortion {
 
 /// Distortion of every triangle of a piece, in triangle order.
 pub fn triangle_distortion(piece: &PieceParam, tile_mm: f64) -> Vec<TriangleDistortion> {
-    (0..piece.triangles.len())
+    (0..piece.triangles().len())
         .map(|t| {
             let [a, b, c] = piece.triangle_xy(t);
             let area_mm2 = 0.5 * (b - a).cross(c - a);
-            let [p, q, r] = piece.uv[t];
+            let [p, q, r] = piece.uv()[t];
             let uv_side = orient2d(p, q, r);
             let xy_side = orient2d(a, b, c);
             // The orientation of the map is the product of the two triangle orientations.

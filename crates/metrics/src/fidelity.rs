@@ -26,8 +26,8 @@ pub fn boundary_fidelity(piece: &Piece, param: &PieceParam, boundary: &MeshBound
     }
     let boxes: Vec<kurbo::Rect> = curves.iter().map(ArcCurve::bounding_box).collect();
     let mut mesh_to_curve: f64 = 0.0;
-    for e in boundary.edges() {
-        for p in [e.p, e.p.midpoint(e.q)] {
+    for &[a, b] in boundary.segments() {
+        for p in [a, a.midpoint(b)] {
             let mut best = f64::INFINITY;
             for (arc, bb) in curves.iter().zip(&boxes) {
                 // Distance to the box is a lower bound of the distance to the curve.

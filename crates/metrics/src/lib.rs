@@ -23,7 +23,7 @@ mod stats;
 mod text;
 
 pub use arclen::{ArcCurve, Frame};
-pub use boundary::{BoundaryEdge, BoundaryHit, MeshBoundary};
+pub use boundary::{BoundaryHit, MeshBoundary};
 pub use distortion::{TriangleDistortion, count_flips, triangle_distortion};
 pub use fidelity::boundary_fidelity;
 pub use locate::{Located, TriangleLocator};

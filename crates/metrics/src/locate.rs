@@ -48,7 +48,7 @@ struct LocatorTriangle {
 impl<'a> TriangleLocator<'a> {
     /// Bin the piece's triangles.
     pub fn new(piece: &'a PieceParam, boundary: &'a MeshBoundary) -> Self {
-        let tris: Vec<LocatorTriangle> = (0..piece.triangles.len())
+        let tris: Vec<LocatorTriangle> = (0..piece.triangles().len())
             .map(|t| {
                 let corners = piece.triangle_xy(t);
                 let [a, b, c] = corners;
@@ -96,7 +96,7 @@ impl<'a> TriangleLocator<'a> {
         let tri = self.tris.get(t)?;
         let jacobian = tri.jacobian?;
         // As PieceParam::uv_at: uv of corner 0 plus J·(p − corner 0).
-        let uv = self.piece.uv[t][0] + jacobian.apply(p - tri.corners[0]);
+        let uv = self.piece.uv()[t][0] + jacobian.apply(p - tri.corners[0]);
         Some(Located { triangle: t, uv, jacobian })
     }
 }

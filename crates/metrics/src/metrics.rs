@@ -13,8 +13,8 @@ use crate::fidelity::boundary_fidelity;
 use crate::seam::{SeamSample, SeamSide, measure_seam};
 use crate::stats::Distribution;
 use serde::{Deserialize, Serialize};
-use unseam_garment::Garment;
-use unseam_param::Parameterization;
+use unseam_garment::{Garment, Piece};
+use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::Group;
 
 /// Continuity of the print across one seam.
@@ -128,7 +128,7 @@ pub struct OverallMetrics {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// Method that produced the parameterization.
-    pub method: String,
+    pub method: MethodName,
     /// Wallpaper group the continuity is measured modulo.
     pub group: String,
     /// Printed length of the first lattice vector, mm.
@@ -173,43 +173,53 @@ pub fn try_evaluate(
 
 /// Compute every metric. Never fails: what cannot be measured is skipped and listed in
 /// [`Metrics::problems`].
+///
+/// Stages: each garment piece's parameterization and boundary (`piece_sides`), the seams
+/// (`seam_metrics`), the pieces (`piece_metrics`), the pooled figures (`overall_metrics`).
 pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> Metrics {
     let mut problems = Vec::new();
-    if param.group != group.name {
+    if param.group_name() != group.name {
         problems.push(format!(
             "the parameterization is for group {} but is measured modulo {}",
-            param.group, group.name
+            param.group_name(),
+            group.name
         ));
     }
-    if let Err(e) = param.check() {
-        // Indices out of range or non-finite numbers: nothing below is safe to compute.
-        problems.push(e);
-        return Metrics {
-            method: param.method.clone(),
-            group: group.name.to_string(),
-            tile_mm: param.tile_mm,
-            seams: vec![],
-            pieces: vec![],
-            overall: OverallMetrics {
-                c0_max_mm: 0.0,
-                c0_mean_mm: 0.0,
-                c1_mean: 0.0,
-                c1_max: 0.0,
-                scale: None,
-                conformal: None,
-                flipped: 0,
-                degenerate: 0,
-                degenerate_area_fraction: 0.0,
-                coverage: 0.0,
-                boundary_max_mm: 0.0,
-                cut_c0_max_mm: 0.0,
-            },
-            problems,
-        };
+    let tile_mm = param.tile_mm();
+    let sides = piece_sides(garment, param, &mut problems);
+    let (seams, all_samples) = seam_metrics(garment, &sides, group, tile_mm, &mut problems);
+    let mut pieces = Vec::new();
+    let (mut scale_all, mut conf_all) = (Vec::new(), Vec::new());
+    for (piece, side) in garment.pieces.iter().zip(&sides) {
+        let Some((pp, boundary)) = side else { continue };
+        let (metrics, scale, conf) = piece_metrics(piece, pp, boundary, group, tile_mm);
+        pieces.push(metrics);
+        scale_all.extend(scale);
+        conf_all.extend(conf);
     }
-    let tile_mm = param.tile_mm;
-    // Each garment piece's parameterization (matched by name) and boundary.
-    let sides: Vec<Option<(&unseam_param::PieceParam, MeshBoundary)>> = garment
+    let overall = overall_metrics(&seams, &pieces, &all_samples, &scale_all, &conf_all);
+    Metrics {
+        method: param.method(),
+        group: group.name.to_string(),
+        tile_mm,
+        seams,
+        pieces,
+        overall,
+        problems,
+    }
+}
+
+/// A garment piece's parameterization (matched by name) and its mesh boundary.
+type PieceSide<'a> = Option<(&'a PieceParam, MeshBoundary)>;
+
+/// Each garment piece's parameterization and boundary, in garment order; a piece without one,
+/// and a parameterization piece not in the garment, is a problem.
+fn piece_sides<'a>(
+    garment: &Garment,
+    param: &'a Parameterization,
+    problems: &mut Vec<String>,
+) -> Vec<PieceSide<'a>> {
+    let sides = garment
         .pieces
         .iter()
         .map(|piece| {
@@ -223,12 +233,22 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
             found.map(|pp| (pp, MeshBoundary::new(pp)))
         })
         .collect();
-    for pp in &param.pieces {
-        if garment.piece_index(&pp.name).is_none() {
-            problems.push(format!("parameterization piece '{}' is not in the garment", pp.name));
+    for pp in param.pieces() {
+        if garment.piece_index(pp.name()).is_none() {
+            problems.push(format!("parameterization piece '{}' is not in the garment", pp.name()));
         }
     }
+    sides
+}
 
+/// Every seam's figures, in the garment's seam order, and all their samples pooled.
+fn seam_metrics(
+    garment: &Garment,
+    sides: &[PieceSide],
+    group: &Group,
+    tile_mm: f64,
+    problems: &mut Vec<String>,
+) -> (Vec<SeamMetrics>, Vec<SeamSample>) {
     let mut seams = Vec::new();
     let mut all_samples: Vec<SeamSample> = Vec::new();
     for seam in &garment.seams {
@@ -259,80 +279,80 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
         });
         all_samples.extend(samples);
     }
+    (seams, all_samples)
+}
 
-    let mut pieces = Vec::new();
-    let (mut scale_all, mut conf_all) = (Vec::new(), Vec::new());
-    for (piece, side) in garment.pieces.iter().zip(&sides) {
-        let Some((pp, boundary)) = side else { continue };
-        let tris = triangle_distortion(pp, tile_mm);
-        let (flipped, degenerate, orientation) = count_flips(&tris);
-        let degenerate_area_mm2: f64 = tris
-            .iter()
-            .filter(|t| t.orientation == unseam_geom::Orientation::On)
-            .map(|t| t.area_mm2)
-            .sum();
-        let scale: Vec<(f64, f64)> = tris.iter().map(|t| (t.scale, t.area_mm2)).collect();
-        let conf: Vec<(f64, f64)> = tris.iter().map(|t| (t.conformal, t.area_mm2)).collect();
-        let mesh_area_mm2 = pp.mesh_area();
-        let piece_area_mm2 = piece.area();
-        let (curve_to_mesh_mm, mesh_to_curve_mm) = boundary_fidelity(piece, pp, boundary);
-        let cuts = crate::cuts::cut_continuity(pp, group, tile_mm);
-        pieces.push(PieceMetrics {
-            name: piece.name.clone(),
-            triangles: tris.len(),
-            scale: Distribution::weighted(&scale),
-            conformal: Distribution::weighted(&conf),
-            flipped,
-            degenerate,
-            degenerate_area_mm2,
-            orientation,
-            mesh_area_mm2,
-            piece_area_mm2,
-            coverage: if piece_area_mm2 > 0.0 { mesh_area_mm2 / piece_area_mm2 } else { 0.0 },
-            curve_to_mesh_mm,
-            mesh_to_curve_mm,
-            cut_edges: cuts.cut_edges,
-            cut_c0_max_mm: cuts.c0_max_mm,
-        });
-        scale_all.extend(scale);
-        conf_all.extend(conf);
-    }
+/// `(value, area mm²)` pairs of one distortion measure over a piece's triangles.
+type Weighted = Vec<(f64, f64)>;
 
+/// One piece's figures, with its (scale, area) and (conformal, area) pairs for pooling.
+fn piece_metrics(
+    piece: &Piece,
+    pp: &PieceParam,
+    boundary: &MeshBoundary,
+    group: &Group,
+    tile_mm: f64,
+) -> (PieceMetrics, Weighted, Weighted) {
+    let tris = triangle_distortion(pp, tile_mm);
+    let (flipped, degenerate, orientation) = count_flips(&tris);
+    let degenerate_area_mm2: f64 = tris
+        .iter()
+        .filter(|t| t.orientation == unseam_geom::Orientation::On)
+        .map(|t| t.area_mm2)
+        .sum();
+    let scale: Weighted = tris.iter().map(|t| (t.scale, t.area_mm2)).collect();
+    let conf: Weighted = tris.iter().map(|t| (t.conformal, t.area_mm2)).collect();
+    let mesh_area_mm2 = pp.mesh_area();
+    let piece_area_mm2 = piece.area();
+    let (curve_to_mesh_mm, mesh_to_curve_mm) = boundary_fidelity(piece, pp, boundary);
+    let cuts = crate::cuts::cut_continuity(pp, group, tile_mm);
+    let metrics = PieceMetrics {
+        name: piece.name.clone(),
+        triangles: tris.len(),
+        scale: Distribution::weighted(&scale),
+        conformal: Distribution::weighted(&conf),
+        flipped,
+        degenerate,
+        degenerate_area_mm2,
+        orientation,
+        mesh_area_mm2,
+        piece_area_mm2,
+        coverage: if piece_area_mm2 > 0.0 { mesh_area_mm2 / piece_area_mm2 } else { 0.0 },
+        curve_to_mesh_mm,
+        mesh_to_curve_mm,
+        cut_edges: cuts.cut_edges,
+        cut_c0_max_mm: cuts.c0_max_mm,
+    };
+    (metrics, scale, conf)
+}
+
+/// The pooled figures of all seams and pieces.
+fn overall_metrics(
+    seams: &[SeamMetrics],
+    pieces: &[PieceMetrics],
+    all_samples: &[SeamSample],
+    scale_all: &[(f64, f64)],
+    conf_all: &[(f64, f64)],
+) -> OverallMetrics {
     let n = all_samples.len().max(1) as f64;
     let piece_area: f64 = pieces.iter().map(|p| p.piece_area_mm2).sum();
-    let overall = OverallMetrics {
+    let share = |x: f64| if piece_area > 0.0 { x / piece_area } else { 0.0 };
+    OverallMetrics {
         c0_max_mm: seams.iter().map(|s| s.c0_max_mm).fold(0.0, f64::max),
         c0_mean_mm: all_samples.iter().map(|x| x.c0_mm).sum::<f64>() / n,
         c1_mean: all_samples.iter().map(|x| x.c1).sum::<f64>() / n,
         c1_max: seams.iter().map(|s| s.c1_max).fold(0.0, f64::max),
-        scale: Distribution::weighted(&scale_all),
-        conformal: Distribution::weighted(&conf_all),
+        scale: Distribution::weighted(scale_all),
+        conformal: Distribution::weighted(conf_all),
         flipped: pieces.iter().map(|p| p.flipped).sum(),
         degenerate: pieces.iter().map(|p| p.degenerate).sum(),
-        degenerate_area_fraction: if piece_area > 0.0 {
-            pieces.iter().map(|p| p.degenerate_area_mm2).sum::<f64>() / piece_area
-        } else {
-            0.0
-        },
-        coverage: if piece_area > 0.0 {
-            pieces.iter().map(|p| p.mesh_area_mm2).sum::<f64>() / piece_area
-        } else {
-            0.0
-        },
+        degenerate_area_fraction: share(pieces.iter().map(|p| p.degenerate_area_mm2).sum::<f64>()),
+        coverage: share(pieces.iter().map(|p| p.mesh_area_mm2).sum::<f64>()),
         boundary_max_mm: pieces
             .iter()
             .map(|p| p.curve_to_mesh_mm.max(p.mesh_to_curve_mm))
             .chain(seams.iter().map(|s| s.boundary_max_mm))
             .fold(0.0, f64::max),
         cut_c0_max_mm: pieces.iter().map(|p| p.cut_c0_max_mm).fold(0.0, f64::max),
-    };
-    Metrics {
-        method: param.method.clone(),
-        group: group.name.to_string(),
-        tile_mm,
-        seams,
-        pieces,
-        overall,
-        problems,
     }
 }

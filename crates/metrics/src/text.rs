@@ -156,7 +156,7 @@ pub fn metrics_summary(m: &Metrics) -> String {
         );
     }
     // A seamless method's seam that breaks is news (the baseline `naive` breaks them all).
-    if m.method != "naive" {
+    if m.method != unseam_param::MethodName::Naive {
         let broken: Vec<String> = m
             .seams
             .iter()

@@ -5,7 +5,7 @@
 use kurbo::{CubicBez, Line, Point, Vec2};
 use unseam_garment::{Curve, Garment, Piece, Seam, Segment, SegmentRef};
 use unseam_metrics::{Metrics, RunInfo, evaluate, report_files};
-use unseam_param::{Parameterization, PieceParam};
+use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
 
 const TILE_MM: f64 = 40.0;
@@ -59,17 +59,11 @@ fn grid_mesh(name: &str, nx: usize, ny: usize, uv: impl Fn(Point) -> Point) -> P
         }
     }
     let uvs = triangles.iter().map(|t| t.map(|k| uv(vertices[k as usize]))).collect();
-    PieceParam { name: name.into(), vertices, triangles, uv: uvs }
+    PieceParam::new(name, vertices, triangles, uvs).unwrap()
 }
 
 fn param(group: &Group, pieces: Vec<PieceParam>) -> Parameterization {
-    Parameterization {
-        method: "test".into(),
-        group: group.name,
-        lattice: group.lattice,
-        tile_mm: TILE_MM,
-        pieces,
-    }
+    Parameterization::new(MethodName::Shape, group.name, group.lattice, TILE_MM, pieces).unwrap()
 }
 
 fn rot90(p: Point) -> Point {
@@ -126,9 +120,11 @@ fn a_ten_percent_larger_print_on_one_side_jumps_by_0_1_over_1_05() {
 fn one_reflected_triangle_is_one_flip() {
     let group = Group::new(GroupName::P1);
     let g = two_rectangles();
-    let mut left = grid_mesh("left", 10, 6, |p| (p.to_vec2() / TILE_MM).to_point());
+    let left = grid_mesh("left", 10, 6, |p| (p.to_vec2() / TILE_MM).to_point());
     // Swapping two corners' pattern points reflects that triangle's map.
-    left.uv[37].swap(1, 2);
+    let mut uv = left.uv().to_vec();
+    uv[37].swap(1, 2);
+    let left = left.with_uv(uv).unwrap();
     let right = grid_mesh("right", 10, 6, |p| (p.to_vec2() / TILE_MM).to_point());
     let m = evaluate(&g, &param(&group, vec![left, right]), &group);
     assert_eq!(m.pieces[0].flipped, 1);
@@ -210,7 +206,7 @@ fn coverage_of_a_half_disc_is_the_inscribed_polygon_ratio() {
         .map(|t| t.map(|i| (vertices[i as usize].to_vec2() / TILE_MM).to_point()))
         .collect();
     let group = Group::new(GroupName::P1);
-    let p = param(&group, vec![PieceParam { name: "half".into(), vertices, triangles, uv }]);
+    let p = param(&group, vec![PieceParam::new("half", vertices, triangles, uv).unwrap()]);
     let metrics = evaluate(&garment, &p, &group);
     let pm = &metrics.pieces[0];
     let expected =

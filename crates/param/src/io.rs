@@ -1,6 +1,8 @@
-//! `parameterization.json`: the public, versioned JSON form of a [`Parameterization`].
+//! `parameterization.json`: the public, versioned JSON form of a [`Parameterization`]. Reading
+//! goes through the checking constructors, so a file that breaks the contract is refused with
+//! the broken invariant named.
 
-use crate::{Parameterization, PieceParam};
+use crate::{MethodName, ParamError, Parameterization, PieceParam};
 use kurbo::{Point, Vec2};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -16,7 +18,7 @@ pub enum ParamIoError {
         /// Cause.
         source: std::io::Error,
     },
-    /// Not valid JSON or not of the expected shape.
+    /// Not valid JSON or not of the expected shape (an unknown method included).
     #[error("{path}:{line}:{column}: {message}")]
     Json {
         /// File.
@@ -28,13 +30,34 @@ pub enum ParamIoError {
         /// What is wrong.
         message: String,
     },
-    /// Valid JSON whose content breaks the contract.
+    /// Another format or version.
+    #[error(
+        "{path}: not an unseam parameterization (format '{format}', version {version}); \
+         expected 'unseam-parameterization' version 1"
+    )]
+    Format {
+        /// File.
+        path: String,
+        /// The `format` field found.
+        format: String,
+        /// The `version` field found.
+        version: u32,
+    },
+    /// The group name is not one of the 17.
     #[error("{path}: {message}")]
-    Content {
+    Group {
         /// File.
         path: String,
         /// What is wrong.
         message: String,
+    },
+    /// Valid JSON whose content breaks an invariant of the parameterization.
+    #[error("{path}: {source}")]
+    Invalid {
+        /// File.
+        path: String,
+        /// The broken invariant.
+        source: ParamError,
     },
 }
 
@@ -42,7 +65,7 @@ pub enum ParamIoError {
 struct FileForm {
     format: String,
     version: u32,
-    method: String,
+    method: MethodName,
     group: String,
     lattice: [[f64; 2]; 2],
     tile_mm: f64,
@@ -65,21 +88,22 @@ fn pt(p: [f64; 2]) -> Point {
 
 /// Serialise to the JSON text of `parameterization.json` (deterministic).
 pub fn write_parameterization_json(p: &Parameterization) -> String {
+    let lattice = p.lattice();
     let form = FileForm {
         format: FORMAT.to_string(),
         version: 1,
-        method: p.method.clone(),
-        group: p.group.to_string(),
-        lattice: [[p.lattice[0].x, p.lattice[0].y], [p.lattice[1].x, p.lattice[1].y]],
-        tile_mm: p.tile_mm,
+        method: p.method(),
+        group: p.group_name().to_string(),
+        lattice: [[lattice[0].x, lattice[0].y], [lattice[1].x, lattice[1].y]],
+        tile_mm: p.tile_mm(),
         pieces: p
-            .pieces
+            .pieces()
             .iter()
             .map(|pc| PieceForm {
-                name: pc.name.clone(),
-                vertices: pc.vertices.iter().map(|v| [v.x, v.y]).collect(),
-                triangles: pc.triangles.clone(),
-                uv: pc.uv.iter().map(|c| c.map(|q| [q.x, q.y])).collect(),
+                name: pc.name().to_string(),
+                vertices: pc.vertices().iter().map(|v| [v.x, v.y]).collect(),
+                triangles: pc.triangles().to_vec(),
+                uv: pc.uv().iter().map(|c| c.map(|q| [q.x, q.y])).collect(),
             })
             .collect(),
     };
@@ -98,30 +122,39 @@ pub fn read_parameterization(path: &Path) -> Result<Parameterization, ParamIoErr
         column: e.column(),
         message: e.to_string(),
     })?;
-    let content = |message: String| ParamIoError::Content { path: name.clone(), message };
     if form.format != FORMAT || form.version != 1 {
-        return Err(content(format!(
-            "not an unseam parameterization (format '{}', version {}); expected '{FORMAT}' version 1",
-            form.format, form.version
-        )));
+        return Err(ParamIoError::Format {
+            path: name,
+            format: form.format,
+            version: form.version,
+        });
     }
-    let group = form.group.parse().map_err(content)?;
-    let p = Parameterization {
-        method: form.method,
-        group,
-        lattice: form.lattice.map(|v| Vec2::new(v[0], v[1])),
-        tile_mm: form.tile_mm,
-        pieces: form
-            .pieces
-            .into_iter()
-            .map(|pc| PieceParam {
-                name: pc.name,
-                vertices: pc.vertices.into_iter().map(pt).collect(),
-                triangles: pc.triangles,
-                uv: pc.uv.into_iter().map(|c| c.map(pt)).collect(),
-            })
-            .collect(),
-    };
-    p.check().map_err(content)?;
-    Ok(p)
+    let group = form
+        .group
+        .parse()
+        .map_err(|message| ParamIoError::Group { path: name.clone(), message })?;
+    from_form(form.method, group, form.lattice, form.tile_mm, form.pieces)
+        .map_err(|source| ParamIoError::Invalid { path: name, source })
+}
+
+/// Build the parameterization of a file's fields through the checking constructors.
+fn from_form(
+    method: MethodName,
+    group: unseam_wallpaper::GroupName,
+    lattice: [[f64; 2]; 2],
+    tile_mm: f64,
+    pieces: Vec<PieceForm>,
+) -> Result<Parameterization, ParamError> {
+    let pieces = pieces
+        .into_iter()
+        .map(|pc| {
+            PieceParam::new(
+                pc.name,
+                pc.vertices.into_iter().map(pt).collect(),
+                pc.triangles,
+                pc.uv.into_iter().map(|c| c.map(pt)).collect(),
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Parameterization::new(method, group, lattice.map(|v| Vec2::new(v[0], v[1])), tile_mm, pieces)
 }

@@ -7,12 +7,29 @@
 //! onto its own tile: two triangles sharing a vertex may give it different (group-equivalent)
 //! pattern points.
 //!
-//! Invariants (checked by [`Parameterization::check`]): triangles are counter-clockwise in mm;
-//! `uv.len() == triangles.len()`; every index is in range; every number is finite.
-//! The JSON form (`parameterization.json`) is a public contract, documented in `docs/format.md`.
+//! Invariants, checked by the only constructors ([`Parameterization::new`], [`PieceParam::new`],
+//! [`PieceParam::with_uv`]) and therefore true of every value: `uv.len() == triangles.len()`;
+//! every index is in range; every number is finite; `tile_mm > 0`; every triangle is strictly
+//! counter-clockwise in mm (exact orientation predicate — a triangle may be degenerate in pattern
+//! space, as crossfield's collapsed slivers are, but never in mm). A typed [`ParamError`] names
+//! the broken invariant, the piece and the triangle.
+//!
+//! Besides the values: the [`MethodName`] that produced them; one [`Topology`] per piece
+//! (welded vertices, boundary loops, edge adjacency — the outline every consumer uses instead of
+//! rebuilding it); the [`PieceFrame`] of each piece image in a run folder (its pixel grid, shared
+//! by the renderer that writes the images and the drape that reads them back). The JSON form
+//! (`parameterization.json`) is a public contract, documented in `docs/format.md`.
 
+mod error;
+mod frame;
 mod io;
+mod method_name;
 mod parameterization;
+mod topology;
 
+pub use error::ParamError;
+pub use frame::{MM_PER_INCH, PieceFrame};
 pub use io::{ParamIoError, read_parameterization, write_parameterization_json};
+pub use method_name::{MethodName, UnknownMethod};
 pub use parameterization::{Parameterization, PieceParam};
+pub use topology::{InteriorEdge, Side, Topology};

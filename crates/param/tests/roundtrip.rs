@@ -4,24 +4,20 @@
 
 use kurbo::{Point, Vec2};
 use unseam_param::{
-    Parameterization, PieceParam, read_parameterization, write_parameterization_json,
+    MethodName, Parameterization, PieceParam, read_parameterization, write_parameterization_json,
 };
 use unseam_wallpaper::{Group, GroupName};
 
 fn sample(group: GroupName, lattice: [Vec2; 2]) -> Parameterization {
     let p = |x, y| Point::new(x, y);
-    Parameterization {
-        method: "naive".into(),
-        group,
-        lattice,
-        tile_mm: 40.0,
-        pieces: vec![PieceParam {
-            name: "front".into(),
-            vertices: vec![p(0.0, 0.0), p(10.0, 0.0), p(0.0, 10.0)],
-            triangles: vec![[0, 1, 2]],
-            uv: vec![[p(0.0, 0.0), p(0.25, 0.0), p(1.0 / 3.0, 0.1)]],
-        }],
-    }
+    let piece = PieceParam::new(
+        "front",
+        vec![p(0.0, 0.0), p(10.0, 0.0), p(0.0, 10.0)],
+        vec![[0, 1, 2]],
+        vec![[p(0.0, 0.0), p(0.25, 0.0), p(1.0 / 3.0, 0.1)]],
+    )
+    .unwrap();
+    Parameterization::new(MethodName::Naive, group, lattice, 40.0, vec![piece]).unwrap()
 }
 
 fn file(name: &str, text: &str) -> std::path::PathBuf {
@@ -43,13 +39,20 @@ fn write_then_read_is_the_identity() {
 
 #[test]
 fn a_broken_contract_is_refused_with_the_piece_named() {
-    let mut p = sample(GroupName::P1, Group::new(GroupName::P1).lattice);
-    p.pieces[0].triangles[0] = [0, 1, 7];
-    let err = read_parameterization(&file("range", &write_parameterization_json(&p))).unwrap_err();
+    let p = sample(GroupName::P1, Group::new(GroupName::P1).lattice);
+    let text = write_parameterization_json(&p);
+    let out_of_range = text.replace("[[0,1,2]]", "[[0,1,7]]");
+    let err = read_parameterization(&file("range", &out_of_range)).unwrap_err();
     assert!(
         err.to_string().contains("piece 'front': triangle 0 has an index out of range"),
         "{err}"
     );
+    let clockwise = text.replace("[[0,1,2]]", "[[0,2,1]]");
+    let err = read_parameterization(&file("clockwise", &clockwise)).unwrap_err();
+    assert!(err.to_string().contains("piece 'front': triangle 0 is clockwise"), "{err}");
+    let unknown = text.replace("\"naive\"", "\"tiled\"");
+    let err = read_parameterization(&file("method", &unknown)).unwrap_err();
+    assert!(err.to_string().contains("unknown variant `tiled`"), "{err}");
     let text =
         write_parameterization_json(&sample(GroupName::P1, Group::new(GroupName::P1).lattice))
             .replace("\"version\":1", "\"version\":2");

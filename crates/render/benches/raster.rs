@@ -26,7 +26,7 @@ fn bench(c: &mut Criterion) {
         return;
     };
     let group = Group::new(unseam_wallpaper::GroupName::P6m);
-    let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0);
+    let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0).expect("naive");
     let mut grp = c.benchmark_group("rasterize_tshirt");
     grp.sample_size(10);
     for dpi in [150.0, 300.0] {

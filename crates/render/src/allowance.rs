@@ -15,24 +15,24 @@
 //! puts adjacent triangles on different, group-equivalent tiles) blending would sweep across
 //! unrelated print, so the nearer normal's map is taken instead.
 //!
-//! Nearest-edge queries use a uniform grid of cells about the allowance in size, each listing the
+//! The edges are the boundary edges of the piece's [`Topology`](unseam_param::Topology), in its
+//! order, taken to pixel coordinates. Nearest-edge queries use a uniform grid of cells about the allowance in size, each listing the
 //! boundary edges within reach, so a query costs a few edges, never a scan of the boundary. The
 //! rasterizer does not query per pixel: it scans whole rows ([`crate::allowance_rows`]), each
 //! candidate edge visiting only the pixels of the row within its reach; both give the same
 //! nearest edge (same candidates, same arithmetic, same tie rule).
 
-use crate::frame::PieceFrame;
-use crate::prepared::{RasterTriangle, UvMap};
+use crate::uv_map::{RasterTriangle, UvMap};
 use kurbo::{Point, Vec2};
-use std::collections::HashMap;
-use unseam_param::PieceParam;
+use unseam_param::{PieceFrame, PieceParam, Side};
 
 const NONE: u32 = u32::MAX;
 
-/// One boundary edge of the mesh (used by one triangle), directed with the interior on its left
-/// in millimetres (counter-clockwise loops).
+/// One boundary edge of the mesh in pixel coordinates, ready for the allowance: directed with
+/// the interior on its left in millimetres (as the piece's [`Topology`](unseam_param::Topology)
+/// lists it), with its outward normal and its map extended outward.
 #[derive(Debug, Clone, Copy)]
-pub struct BoundaryEdge {
+pub struct AllowanceEdge {
     /// Start, pixels.
     pub a: Point,
     /// End, pixels.
@@ -43,10 +43,8 @@ pub struct BoundaryEdge {
     pub next: u32,
     /// Previous edge along the loop, or NONE.
     pub prev: u32,
-    /// Outward unit normal, pixel coordinates.
+    /// Outward unit normal, pixel coordinates (zero for an edge of zero length in pixels).
     pub normal: Vec2,
-    /// Arclength along its loop at `a`, pixels.
-    pub s_px: f64,
     /// The conformal extension of the boundary values outward (see [`edge_map`]).
     pub map: UvMap,
 }
@@ -83,10 +81,8 @@ pub struct Nearest {
 /// Boundary edges of a piece mesh and a grid over them.
 #[derive(Debug, Clone)]
 pub struct BoundaryEdges {
-    /// The edges, in triangle order (deterministic).
-    pub edges: Vec<BoundaryEdge>,
-    /// Loops as lists of edge indices, each starting at its lowest edge index.
-    pub loops: Vec<Vec<u32>>,
+    /// The edges, in the order of the piece topology's boundary (triangle order).
+    pub edges: Vec<AllowanceEdge>,
     pub(crate) cell_px: f64,
     cols: u32,
     rows: u32,
@@ -98,113 +94,23 @@ pub struct BoundaryEdges {
     pub(crate) reach_px: f64,
 }
 
-impl BoundaryEdges {
-    /// Collect the boundary edges of `piece` (vertices already in pixels in `px`) and grid them
-    /// for queries up to `reach_px` away.
-    pub fn new(
-        piece: &PieceParam,
-        px: &[Point],
-        tri_of_mesh: &[u32],
-        triangles: &[RasterTriangle],
-        reach_px: f64,
-        frame: &PieceFrame,
-    ) -> BoundaryEdges {
-        // Vertices at the same position are one vertex (methods that map triangles onto their
-        // own tiles duplicate vertices; their shared edges are still interior).
-        let mut canon: HashMap<(u64, u64), u32> = HashMap::with_capacity(px.len());
-        let id: Vec<u32> = px
-            .iter()
-            .enumerate()
-            .map(|(i, p)| *canon.entry((p.x.to_bits(), p.y.to_bits())).or_insert(i as u32))
-            .collect();
-        // Orientation of the piece's map (pattern area over pixel area), for degenerate triangles.
-        let piece_sign = triangles.iter().map(|t| t.map.dx.cross(t.map.dy)).sum::<f64>().signum();
-        // An edge is on the boundary when exactly one triangle uses it (in either direction).
-        let key = |a: u32, b: u32| if a < b { (a, b) } else { (b, a) };
-        let mut uses: HashMap<(u32, u32), u32> = HashMap::with_capacity(piece.triangles.len() * 2);
-        for tri in &piece.triangles {
-            let tri = tri.map(|i| id[i as usize]);
-            for k in 0..3 {
-                *uses.entry(key(tri[k], tri[(k + 1) % 3])).or_insert(0) += 1;
-            }
-        }
-        let mut edges = Vec::new();
-        let mut ends = Vec::new();
-        for (t, raw) in piece.triangles.iter().enumerate() {
-            let tri = raw.map(|i| id[i as usize]);
-            for k in 0..3 {
-                let (i, j, o) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-                if uses.get(&key(i, j)) != Some(&1) {
-                    continue;
-                }
-                let (a, b, c) = (px[i as usize], px[j as usize], px[o as usize]);
-                let (ua, ub) = (piece.uv[t][k], piece.uv[t][(k + 1) % 3]);
-                let d = b - a;
-                let len = d.hypot();
-                if len == 0.0 {
-                    continue;
-                }
-                // Outward = away from the opposite corner.
-                let mut n = Vec2::new(d.y, -d.x) / len;
-                if n.dot(c - a) > 0.0 {
-                    n = -n;
-                }
-                let sign = triangles
-                    .get(tri_of_mesh[t] as usize)
-                    .map_or(piece_sign, |tr| tr.map.dx.cross(tr.map.dy).signum());
-                let map = edge_map(a, b, ua, ub, n, if sign == 0.0 { 1.0 } else { sign });
-                // Orient a→b with the interior on the left in mm: the mesh triangles are CCW in
-                // mm, so a triangle's own edge order already does this.
-                edges.push(BoundaryEdge {
-                    a,
-                    b,
-                    triangle: tri_of_mesh[t],
-                    next: NONE,
-                    prev: NONE,
-                    normal: n,
-                    s_px: 0.0,
-                    map,
-                });
-                ends.push((i, j));
-            }
-        }
-        // Link loops: next(e) is the edge that starts where e ends.
-        let mut starting: HashMap<u32, u32> = HashMap::with_capacity(ends.len());
-        for (e, &(i, _)) in ends.iter().enumerate() {
-            starting.entry(i).or_insert(e as u32);
-        }
-        for e in 0..edges.len() {
-            if let Some(&n) = starting.get(&ends[e].1) {
-                edges[e].next = n;
-                if edges[n as usize].prev == NONE {
-                    edges[n as usize].prev = e as u32;
-                }
-            }
-        }
-        let mut loops = Vec::new();
-        let mut seen = vec![false; edges.len()];
-        for start in 0..edges.len() {
-            if seen[start] {
-                continue;
-            }
-            let mut lp = Vec::new();
-            let mut e = start as u32;
-            let mut s = 0.0;
-            while e != NONE && !seen[e as usize] {
-                seen[e as usize] = true;
-                edges[e as usize].s_px = s;
-                s += (edges[e as usize].b - edges[e as usize].a).hypot();
-                lp.push(e);
-                e = edges[e as usize].next;
-            }
-            loops.push(lp);
-        }
-        // Grid: cells about the reach in size; each edge listed in every cell its box (grown by
-        // the reach) touches.
+/// The uniform grid over the edges: cells about the reach in size, each edge listed in every
+/// cell its box grown by the reach touches (compressed rows), and per row of cells its edges.
+struct EdgeGrid {
+    cell_px: f64,
+    cols: u32,
+    rows: u32,
+    cell_start: Vec<u32>,
+    cell_edges: Vec<u32>,
+    row_edges: Vec<Vec<u32>>,
+}
+
+impl EdgeGrid {
+    fn new(edges: &[AllowanceEdge], reach_px: f64, frame: &PieceFrame) -> EdgeGrid {
         let cell_px = (reach_px + 2.0).max(16.0);
         let cols = ((frame.width_px as f64 / cell_px).ceil() as u32).max(1);
         let rows = ((frame.height_px as f64 / cell_px).ceil() as u32).max(1);
-        let cell_range = |e: &BoundaryEdge| {
+        let cell_range = |e: &AllowanceEdge| {
             let r = reach_px + 1.0;
             let clamp_c = |v: f64, n: u32| ((v / cell_px).floor().max(0.0) as u32).min(n - 1);
             (
@@ -215,7 +121,7 @@ impl BoundaryEdges {
             )
         };
         let mut count = vec![0u32; (cols * rows) as usize + 1];
-        for e in &edges {
+        for e in edges {
             let (x0, x1, y0, y1) = cell_range(e);
             for cy in y0..=y1 {
                 for cx in x0..=x1 {
@@ -229,6 +135,7 @@ impl BoundaryEdges {
         let cell_start = count.clone();
         let mut fill = count;
         let mut cell_edges = vec![0u32; *cell_start.last().unwrap_or(&0) as usize];
+        let mut row_edges = vec![Vec::new(); rows as usize];
         for (k, e) in edges.iter().enumerate() {
             let (x0, x1, y0, y1) = cell_range(e);
             for cy in y0..=y1 {
@@ -238,23 +145,79 @@ impl BoundaryEdges {
                     fill[c] += 1;
                 }
             }
-        }
-        let mut row_edges = vec![Vec::new(); rows as usize];
-        for (k, e) in edges.iter().enumerate() {
-            let (_, _, y0, y1) = cell_range(e);
             for list in &mut row_edges[y0 as usize..=y1 as usize] {
                 list.push(k as u32);
             }
         }
+        EdgeGrid { cell_px, cols, rows, cell_start, cell_edges, row_edges }
+    }
+}
+
+/// One boundary side of the piece as an allowance edge (pixel vertices `px`). `sign` is the
+/// orientation of the map to continue (its triangle's, or the piece's for a degenerate one).
+fn allowance_edge(piece: &PieceParam, px: &[Point], side: Side, sign: f64) -> AllowanceEdge {
+    let tri = piece.triangles()[side.triangle as usize];
+    let [ka, kb] = side.corners();
+    let (a, b, c) = (px[tri[ka] as usize], px[tri[kb] as usize], px[tri[(kb + 1) % 3] as usize]);
+    let [ua, ub] = piece.side_uv(side);
+    let d = b - a;
+    let len = d.hypot();
+    let (normal, map) = if len == 0.0 {
+        // Two vertices a rounding apart in pixels: no direction. A zero normal and a constant map
+        // (the edge is never nearest: its distance is NaN; a neighbour's corner keeps its own map).
+        (Vec2::ZERO, UvMap { origin: ua, dx: Vec2::ZERO, dy: Vec2::ZERO })
+    } else {
+        // Outward = away from the opposite corner.
+        let mut n = Vec2::new(d.y, -d.x) / len;
+        if n.dot(c - a) > 0.0 {
+            n = -n;
+        }
+        (n, edge_map(a, b, ua, ub, n, if sign == 0.0 { 1.0 } else { sign }))
+    };
+    AllowanceEdge { a, b, triangle: NONE, next: NONE, prev: NONE, normal, map }
+}
+
+impl BoundaryEdges {
+    /// The boundary edges of `piece` (its topology's, vertices already in pixels in `px`), gridded
+    /// for queries up to `reach_px` away. `tri_of_mesh` maps mesh triangles to `triangles`.
+    pub fn new(
+        piece: &PieceParam,
+        px: &[Point],
+        tri_of_mesh: &[u32],
+        triangles: &[RasterTriangle],
+        reach_px: f64,
+        frame: &PieceFrame,
+    ) -> BoundaryEdges {
+        let topo = piece.topology();
+        // Orientation of the piece's map (pattern area over pixel area), for degenerate triangles.
+        let piece_sign = triangles.iter().map(|t| t.map.dx.cross(t.map.dy)).sum::<f64>().signum();
+        let link = |e: Option<usize>| e.map_or(NONE, |n| n as u32);
+        let edges: Vec<AllowanceEdge> = topo
+            .boundary()
+            .iter()
+            .enumerate()
+            .map(|(e, &side)| {
+                let triangle = tri_of_mesh[side.triangle as usize];
+                let sign = triangles
+                    .get(triangle as usize)
+                    .map_or(piece_sign, |tr| tr.map.dx.cross(tr.map.dy).signum());
+                AllowanceEdge {
+                    triangle,
+                    next: link(topo.next(e)),
+                    prev: link(topo.prev(e)),
+                    ..allowance_edge(piece, px, side, sign)
+                }
+            })
+            .collect();
+        let g = EdgeGrid::new(&edges, reach_px, frame);
         BoundaryEdges {
             edges,
-            loops,
-            cell_px,
-            cols,
-            rows,
-            cell_start,
-            cell_edges,
-            row_edges,
+            cell_px: g.cell_px,
+            cols: g.cols,
+            rows: g.rows,
+            cell_start: g.cell_start,
+            cell_edges: g.cell_edges,
+            row_edges: g.row_edges,
             reach_px,
         }
     }

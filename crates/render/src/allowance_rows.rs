@@ -159,10 +159,10 @@ mod tests {
         let mesh =
             unseam_mesh::mesh_garment(&g, &unseam_mesh::MeshOptions::default()).expect("mesh");
         let group = unseam_wallpaper::Group::new(unseam_wallpaper::GroupName::P6m);
-        let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0);
+        let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0).expect("naive");
         let opts = RasterOptions { dpi: 100.0, ..RasterOptions::default() };
         let mut allowance_px = 0;
-        for (gp, pp) in g.pieces.iter().zip(&param.pieces) {
+        for (gp, pp) in g.pieces.iter().zip(param.pieces()) {
             let p = prepare_piece(pp, gp.bounding_box(), &opts).expect("prepared");
             let w = p.frame.width_px as usize;
             let mut row = RowNearest::new(w);

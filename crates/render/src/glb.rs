@@ -61,10 +61,10 @@ pub fn garment_glb(pieces: &[GlbPiece]) -> Vec<u8> {
     };
     for (k, gp) in pieces.iter().enumerate() {
         let p = &gp.piece;
-        let mut pos = Vec::with_capacity(p.mesh.vertices.len() * 12);
-        let mut uv = Vec::with_capacity(p.mesh.vertices.len() * 8);
+        let mut pos = Vec::with_capacity(p.mesh.vertices().len() * 12);
+        let mut uv = Vec::with_capacity(p.mesh.vertices().len() * 8);
         let (mut lo, mut hi) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-        for &v in &p.mesh.vertices {
+        for &v in p.mesh.vertices() {
             let w = world_m(p, v).map(|c| c as f32);
             for c in 0..3 {
                 lo[c] = lo[c].min(w[c]);
@@ -76,18 +76,18 @@ pub fn garment_glb(pieces: &[GlbPiece]) -> Vec<u8> {
             uv.extend_from_slice(&((1.0 - t[1]) as f32).to_le_bytes());
         }
         let idx: Vec<u8> =
-            p.mesh.triangles.iter().flatten().flat_map(|i| i.to_le_bytes()).collect();
+            p.mesh.triangles().iter().flatten().flat_map(|i| i.to_le_bytes()).collect();
         let vp = view(&mut bin, &pos, Some(34962));
         let vt = view(&mut bin, &uv, Some(34962));
         let vi = view(&mut bin, &idx, Some(34963));
         let vimg = view(&mut bin, gp.png, None);
-        let n = p.mesh.vertices.len();
+        let n = p.mesh.vertices().len();
         accessors.push(json!({"bufferView": vp, "componentType": 5126, "count": n, "type": "VEC3",
             "min": lo, "max": hi}));
         accessors
             .push(json!({"bufferView": vt, "componentType": 5126, "count": n, "type": "VEC2"}));
         accessors.push(json!({"bufferView": vi, "componentType": 5125,
-            "count": p.mesh.triangles.len() * 3, "type": "SCALAR"}));
+            "count": p.mesh.triangles().len() * 3, "type": "SCALAR"}));
         images.push(json!({"bufferView": vimg, "mimeType": "image/png", "name": p.file_stem}));
         textures.push(json!({"source": k, "sampler": 0}));
         materials.push(json!({"name": p.file_stem, "doubleSided": true,

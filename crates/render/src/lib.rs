@@ -7,14 +7,15 @@
 //! streams in one pass) / [`rasterize_to_rgba`] (small images); [`pack`] lays the cut-line boxes
 //! on the roll; [`layout_pdf`], [`layout_png`], [`preview_png`], [`garment_obj`], [`garment_glb`]
 //! write the files. The only input besides the garment is the [`Parameterization`]
-//! (unseam_param) and a [`Tile`](unseam_wallpaper::Tile) sampler.
+//! (unseam_param) and a [`Tile`](unseam_wallpaper::Tile) sampler; each image's pixel grid is the
+//! [`PieceFrame`](unseam_param::PieceFrame) of the run folder's layout, and the seam allowance
+//! starts from the piece's [`Topology`](unseam_param::Topology) boundary.
 
 mod allowance;
 mod allowance_rows;
 mod canvas;
 mod error;
 mod font;
-mod frame;
 mod glb;
 mod layout;
 mod marks;
@@ -27,11 +28,11 @@ mod png_out;
 mod prepared;
 mod print;
 mod rasterize;
+mod uv_map;
 
-pub use allowance::{BoundaryEdge, BoundaryEdges, Nearest};
+pub use allowance::{AllowanceEdge, BoundaryEdges, Nearest};
 pub use canvas::Canvas;
 pub use error::RenderError;
-pub use frame::{MM_PER_INCH, PieceFrame};
 pub use glb::{GlbPiece, garment_glb, glb_container};
 pub use layout::{Layout, Placed, pack};
 pub use marks::{CUT_WIDTH_MM, Marks, PieceMarks, STITCH_WIDTH_MM};
@@ -41,8 +42,7 @@ pub use obj::{ExportPiece, garment_obj, world_m};
 pub use overview::{LAYOUT_PNG_DPI, PREVIEW_WIDTH_PX, layout_png, prepare_pieces, preview_png};
 pub use pdf::{PT_PER_MM, layout_pdf};
 pub use png_out::{PngRows, encode_png, pixels_per_metre};
-pub use prepared::{
-    MAX_SIDE_PX, PreparedPiece, RasterOptions, RasterTriangle, UvMap, prepare_piece,
-};
+pub use prepared::{MAX_SIDE_PX, PreparedPiece, RasterOptions, prepare_piece};
 pub use print::{PdfImage, PrintedPiece, render_print};
 pub use rasterize::{RasterStats, coverage_counts, rasterize_piece, rasterize_to_rgba};
+pub use uv_map::{RasterTriangle, UvMap};

@@ -5,9 +5,9 @@
 //! Texture coordinates are a function of position (the piece image is an orthographic picture of
 //! the piece), so they are per vertex: (u, v) = position in the image's frame, v up.
 
-use crate::frame::PieceFrame;
 use crate::layout::Placed;
 use std::fmt::Write;
+use unseam_param::PieceFrame;
 use unseam_param::PieceParam;
 
 /// One piece for the mesh exports.
@@ -41,19 +41,19 @@ pub fn garment_obj(pieces: &[ExportPiece], mtl_name: &str) -> (String, String) {
     for p in pieces {
         let _ = writeln!(obj, "o {}", p.file_stem);
         let _ = writeln!(obj, "usemtl {}", p.file_stem);
-        for &v in &p.mesh.vertices {
+        for &v in p.mesh.vertices() {
             let w = world_m(p, v);
             let _ = writeln!(obj, "v {:.6} {:.6} {:.6}", w[0], w[1], w[2]);
         }
-        for &v in &p.mesh.vertices {
+        for &v in p.mesh.vertices() {
             let t = p.frame.texcoord(v);
             let _ = writeln!(obj, "vt {:.6} {:.6}", t[0], t[1]);
         }
-        for t in &p.mesh.triangles {
+        for t in p.mesh.triangles() {
             let [a, b, c] = t.map(|i| i as usize + base);
             let _ = writeln!(obj, "f {a}/{a} {b}/{b} {c}/{c}");
         }
-        base += p.mesh.vertices.len();
+        base += p.mesh.vertices().len();
         let _ = writeln!(mtl, "newmtl {}", p.file_stem);
         let _ = writeln!(mtl, "Ka 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1");
         let _ = writeln!(mtl, "map_Kd pieces/{}.png\n", p.file_stem);

@@ -28,9 +28,7 @@ pub fn prepare_pieces(
         .iter()
         .map(|gp| {
             let pp = param
-                .pieces
-                .iter()
-                .find(|p| p.name == gp.name)
+                .piece(&gp.name)
                 .ok_or_else(|| RenderError::MissingPiece { piece: gp.name.clone() })?;
             prepare_piece(pp, gp.bounding_box(), options)
         })

@@ -5,71 +5,21 @@
 //! u(x) = o + x·∂u/∂x + y·∂u/∂y; precomputing it once per triangle makes a pixel cost two
 //! multiply-adds, and its two columns are exactly the sampler's footprint (pattern step of one
 //! pixel to the right and one pixel down).
+//!
+//! Stages of [`prepare_piece`]: the frame (bounding box + allowance at the DPI), the triangles in
+//! pixels with their maps (`raster_triangles`), the boundary edges of the piece's
+//! [`Topology`](unseam_param::Topology) for the allowance ([`BoundaryEdges::new`]), and the row
+//! bands (`band_bins`).
 
 use crate::allowance::BoundaryEdges;
 use crate::error::RenderError;
-use crate::frame::PieceFrame;
-use kurbo::{Point, Vec2};
-use unseam_param::PieceParam;
+use crate::uv_map::{RasterTriangle, UvMap};
+use kurbo::Point;
+use unseam_param::{PieceFrame, PieceParam};
 
 /// Largest piece image side accepted, in pixels (PNG allows 2³¹; beyond this a print is surely a
 /// units mistake, and 300 DPI over 4 m is 47 000 px).
 pub const MAX_SIDE_PX: u64 = 60_000;
-
-/// Affine map from pixel coordinates to pattern space: u(p) = origin + p.x·dx + p.y·dy.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct UvMap {
-    /// Pattern point of pixel coordinate (0, 0).
-    pub origin: Point,
-    /// Pattern step of one pixel to the right.
-    pub dx: Vec2,
-    /// Pattern step of one pixel down.
-    pub dy: Vec2,
-}
-
-impl UvMap {
-    /// Pattern point at pixel coordinate `p`.
-    #[inline]
-    pub fn at(&self, p: Point) -> Point {
-        self.origin + self.dx * p.x + self.dy * p.y
-    }
-
-    /// The map (1 − t)·self + t·other (maps form a vector space; used to blend two extensions).
-    pub fn lerp(&self, other: &UvMap, t: f64) -> UvMap {
-        UvMap {
-            origin: self.origin.lerp(other.origin, t),
-            dx: self.dx.lerp(other.dx, t),
-            dy: self.dy.lerp(other.dy, t),
-        }
-    }
-
-    /// The map interpolating pattern points `uv` at pixel corners `c`, or None when the triangle
-    /// has no area in pixels.
-    pub fn from_triangle(c: [Point; 3], uv: [Point; 3]) -> Option<UvMap> {
-        // Solve L·(c1 − c0) = uv1 − uv0, L·(c2 − c0) = uv2 − uv0 for the 2×2 map L = U·M⁻¹,
-        // M = [c1 − c0 | c2 − c0]; then origin = uv0 − L·c0.
-        let (e1, e2) = (c[1] - c[0], c[2] - c[0]);
-        let det = e1.x * e2.y - e2.x * e1.y;
-        if det == 0.0 || !det.is_finite() {
-            return None;
-        }
-        let (f1, f2) = (uv[1] - uv[0], uv[2] - uv[0]);
-        // M⁻¹ = [[e2.y, −e2.x], [−e1.y, e1.x]] / det; L's columns are L·(1,0) and L·(0,1).
-        let dx = (f1 * e2.y - f2 * e1.y) / det;
-        let dy = (f2 * e1.x - f1 * e2.x) / det;
-        let origin = uv[0] - dx * c[0].x - dy * c[0].y;
-        Some(UvMap { origin, dx, dy })
-    }
-}
-
-/// One triangle in pixel coordinates, corners ordered so that (c1 − c0) × (c2 − c0) > 0.
-#[derive(Debug, Clone, Copy)]
-pub struct RasterTriangle {
-    /// Corners, pixels.
-    pub corners: [Point; 3],
-    /// Pixel → pattern map.
-    pub map: UvMap,
-}
 
 /// Options of the rasterizer.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -144,20 +94,43 @@ pub fn prepare_piece(
 ) -> Result<PreparedPiece, RenderError> {
     options.check()?;
     let (mut lo, mut hi) = bbox_mm;
-    for v in &piece.vertices {
+    for v in piece.vertices() {
         lo = Point::new(lo.x.min(v.x), lo.y.min(v.y));
         hi = Point::new(hi.x.max(v.x), hi.y.max(v.y));
     }
     let (frame, w, h) = PieceFrame::around(lo, hi, options.allowance_mm, options.dpi);
     if w > MAX_SIDE_PX || h > MAX_SIDE_PX {
-        return Err(RenderError::TooLarge { piece: piece.name.clone(), width_px: w, height_px: h });
+        return Err(RenderError::TooLarge {
+            piece: piece.name().to_string(),
+            width_px: w,
+            height_px: h,
+        });
     }
-    let px: Vec<Point> = piece.vertices.iter().map(|&v| frame.to_px(v)).collect();
-    let mut triangles = Vec::with_capacity(piece.triangles.len());
-    let mut tri_of_mesh = vec![u32::MAX; piece.triangles.len()];
-    for (t, tri) in piece.triangles.iter().enumerate() {
+    let px: Vec<Point> = piece.vertices().iter().map(|&v| frame.to_px(v)).collect();
+    let (triangles, tri_of_mesh) = raster_triangles(piece, &px);
+    let allowance_px = options.allowance_mm * frame.px_per_mm;
+    let boundary = BoundaryEdges::new(piece, &px, &tri_of_mesh, &triangles, allowance_px, &frame);
+    let bins = band_bins(&triangles, &frame, options.band_rows);
+    Ok(PreparedPiece {
+        name: piece.name().to_string(),
+        frame,
+        triangles,
+        boundary,
+        allowance_px,
+        band_rows: options.band_rows,
+        bins,
+    })
+}
+
+/// The piece's triangles in pixel coordinates (vertices `px`) with positive pixel area, corners
+/// reordered to (c1 − c0) × (c2 − c0) > 0, each with its map; and per mesh triangle its index
+/// among them (`u32::MAX` for one too thin to have a map).
+fn raster_triangles(piece: &PieceParam, px: &[Point]) -> (Vec<RasterTriangle>, Vec<u32>) {
+    let mut triangles = Vec::with_capacity(piece.triangles().len());
+    let mut tri_of_mesh = vec![u32::MAX; piece.triangles().len()];
+    for (t, tri) in piece.triangles().iter().enumerate() {
         let mut c = tri.map(|i| px[i as usize]);
-        let mut uv = piece.uv[t];
+        let mut uv = piece.uv()[t];
         let cross = (c[1] - c[0]).cross(c[2] - c[0]);
         if cross < 0.0 {
             c.swap(1, 2);
@@ -168,9 +141,11 @@ pub fn prepare_piece(
             triangles.push(RasterTriangle { corners: c, map });
         }
     }
-    let allowance_px = options.allowance_mm * frame.px_per_mm;
-    let boundary = BoundaryEdges::new(piece, &px, &tri_of_mesh, &triangles, allowance_px, &frame);
-    let band_rows = options.band_rows;
+    (triangles, tri_of_mesh)
+}
+
+/// Per band of `band_rows` rows, the triangles whose rows reach into it.
+fn band_bins(triangles: &[RasterTriangle], frame: &PieceFrame, band_rows: u32) -> Vec<Vec<u32>> {
     let n_bands = frame.height_px.div_ceil(band_rows) as usize;
     let mut bins = vec![Vec::new(); n_bands];
     for (t, tri) in triangles.iter().enumerate() {
@@ -188,13 +163,5 @@ pub fn prepare_piece(
             bins[b as usize].push(t as u32);
         }
     }
-    Ok(PreparedPiece {
-        name: piece.name.clone(),
-        frame,
-        triangles,
-        boundary,
-        allowance_px,
-        band_rows,
-        bins,
-    })
+    bins
 }

@@ -5,11 +5,11 @@
 //! compressed).
 
 use crate::error::RenderError;
-use crate::frame::PieceFrame;
 use crate::marks::PieceMarks;
 use crate::png_out::PngRows;
 use crate::prepared::PreparedPiece;
 use crate::rasterize::{RasterStats, rasterize_piece};
+use unseam_param::PieceFrame;
 use unseam_wallpaper::Tile;
 
 /// Deflate-compressed image streams for a PDF image XObject with a soft mask.
@@ -162,11 +162,11 @@ mod tests {
         let mesh =
             unseam_mesh::mesh_garment(&g, &unseam_mesh::MeshOptions::default()).expect("mesh");
         let group = unseam_wallpaper::Group::new(unseam_wallpaper::GroupName::P6m);
-        let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0);
+        let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0).expect("naive");
         let tile = Tile::builtin("builtin:p6m").expect("builtin tile");
         let opts = RasterOptions { dpi: 40.0, band_rows: 7, ..RasterOptions::default() };
         let piece =
-            prepare_piece(&param.pieces[0], g.pieces[0].bounding_box(), &opts).expect("prepared");
+            prepare_piece(&param.pieces()[0], g.pieces[0].bounding_box(), &opts).expect("prepared");
         let marks = PieceMarks::new(&g, 0, &piece);
         let render = |threads: usize| {
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");

@@ -28,7 +28,7 @@ fn grid_piece() -> PieceParam {
         }
     }
     let uv = triangles.iter().map(|t: &[u32; 3]| t.map(|i| vertices[i as usize])).collect();
-    PieceParam { name: "grid".into(), vertices, triangles, uv }
+    PieceParam::new("grid", vertices, triangles, uv).expect("a valid piece")
 }
 
 #[test]
@@ -58,7 +58,7 @@ fn tshirt_pieces_have_no_double_cover_and_no_holes() {
     let g = unseam_garment::load_garment(&path).expect("tshirt loads").garment;
     let mesh = unseam_mesh::mesh_garment(&g, &unseam_mesh::MeshOptions::default()).expect("mesh");
     let group = unseam_wallpaper::Group::new(unseam_wallpaper::GroupName::P6m);
-    let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0);
+    let param = unseam_methods::naive::naive(&g, &mesh, &group, 60.0).expect("naive");
     let opts = RasterOptions { dpi: 100.0, ..RasterOptions::default() };
     for p in prepare_pieces(&g, &param, &opts).expect("prepared") {
         let counts = coverage_counts(&p);
@@ -79,7 +79,7 @@ fn tshirt_pieces_have_no_double_cover_and_no_holes() {
         // Covered area = mesh area (to the boundary's pixel rounding).
         let covered = counts.iter().filter(|&&c| c == 1).count() as f64;
         let k = p.frame.px_per_mm;
-        let mp = param.pieces.iter().find(|q| q.name == p.name).expect("piece");
+        let mp = param.piece(&p.name).expect("piece");
         let area: f64 = (0..mp.triangles.len())
             .map(|t| {
                 let [a, b, c] = mp.triangle_xy(t);

@@ -37,7 +37,7 @@ use rayon::prelude::*;
 use std::time::Instant;
 use unseam_garment::{ARCLEN_ACCURACY_MM, Garment, SegmentRef};
 use unseam_mesh::MeshOptions;
-use unseam_param::Parameterization;
+use unseam_param::{MethodName, Parameterization};
 use unseam_wallpaper::{Group, GroupName};
 
 /// Options of the crossfield method.
@@ -258,17 +258,13 @@ pub fn crossfield(
     let mut mirrored_pieces = Vec::new();
     for (pi, m) in mirror.iter().enumerate() {
         if *m {
-            mirror_piece(&mut out[pi]);
+            out[pi] = mirror_piece(&out[pi]).map_err(|e| LayoutError::Layout(e.to_string()))?;
             mirrored_pieces.push(g.pieces[pi].name.clone());
         }
     }
-    let parameterization = Parameterization {
-        method: "crossfield".into(),
-        group: group.name,
-        lattice: group.lattice,
-        tile_mm,
-        pieces: out,
-    };
+    let parameterization =
+        Parameterization::new(MethodName::Crossfield, group.name, group.lattice, tile_mm, out)
+            .map_err(|e| LayoutError::Layout(e.to_string()))?;
     Ok(CrossfieldResult {
         parameterization,
         report: CrossfieldReport {
@@ -473,9 +469,9 @@ fn mirror_sides(g: &Garment, group: GroupName) -> (Vec<bool>, Vec<String>) {
 
 /// Mirror a piece's print by x ↦ −x, which keeps the lattice of 4-fold centres: its patch cuts
 /// stay continuous (M·g·M⁻¹ is in p4g for every rotation or translation g of the layout).
-fn mirror_piece(p: &mut unseam_param::PieceParam) {
+fn mirror_piece(
+    p: &unseam_param::PieceParam,
+) -> Result<unseam_param::PieceParam, unseam_param::ParamError> {
     let f = |q: kurbo::Point| kurbo::Point::new(-q.x, q.y);
-    for t in &mut p.uv {
-        *t = t.map(f);
-    }
+    p.clone().with_uv(p.uv().iter().map(|t| t.map(f)).collect())
 }

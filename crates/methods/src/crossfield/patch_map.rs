@@ -175,7 +175,7 @@ pub fn map_piece(
             uv.push(t.map(|i| puv[i as usize]));
         }
     }
-    Ok(PieceParam { name: piece.name.clone(), vertices, triangles, uv })
+    PieceParam::new(piece.name.clone(), vertices, triangles, uv).map_err(|e| e.to_string())
 }
 
 /// Split every triangle whose three corners lie on one side of the rectangle (it would map to a

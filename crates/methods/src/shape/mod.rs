@@ -52,7 +52,7 @@ use std::time::Instant;
 pub use translation::{SeamLink, place_corners};
 use unseam_garment::{Garment, Seam};
 use unseam_mesh::{GarmentMesh, MeshOptions, mesh_garment};
-use unseam_param::{Parameterization, PieceParam};
+use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
 pub use untangle::{UntanglePiece, untangle};
 
@@ -218,6 +218,9 @@ pub enum ShapeError {
         /// Its count.
         in_piece: usize,
     },
+    /// The parameterization breaks an invariant of `unseam-param`.
+    #[error(transparent)]
+    Param(#[from] unseam_param::ParamError),
 }
 
 /// Where a segment's samples sit in a piece's boundary.
@@ -601,21 +604,16 @@ pub fn shape_with_stages(
     let pieces = (0..np)
         .map(|p| {
             let pm = &mesh.pieces[p];
-            PieceParam {
-                name: garment.pieces[p].name.clone(),
-                vertices: pm.vertices.clone(),
-                triangles: pm.triangles.clone(),
-                uv: pm.triangles.iter().map(|t| t.map(|i| uv[p][i as usize])).collect(),
-            }
+            PieceParam::new(
+                garment.pieces[p].name.clone(),
+                pm.vertices.clone(),
+                pm.triangles.clone(),
+                pm.triangles.iter().map(|t| t.map(|i| uv[p][i as usize])).collect(),
+            )
         })
-        .collect();
-    let parameterization = Parameterization {
-        method: "shape".into(),
-        group: group.name,
-        lattice: group.lattice,
-        tile_mm,
-        pieces,
-    };
+        .collect::<Result<Vec<_>, _>>()?;
+    let parameterization =
+        Parameterization::new(MethodName::Shape, group.name, group.lattice, tile_mm, pieces)?;
     let harmonic_unknowns = 2 * n_unknowns;
     let result = ShapeResult {
         parameterization,

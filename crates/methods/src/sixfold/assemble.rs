@@ -271,12 +271,7 @@ pub fn piece(
         }
     }
     Ok(PieceOutcome {
-        param: PieceParam {
-            name: piece.name.clone(),
-            vertices: out_vertices,
-            triangles: out_triangles,
-            uv: out_uv,
-        },
+        param: PieceParam::new(piece.name.clone(), out_vertices, out_triangles, out_uv)?,
         coarse_triangles: triangles.len(),
         refined: refined_count,
         area_mm2,

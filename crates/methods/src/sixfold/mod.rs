@@ -44,7 +44,7 @@ use serde::Serialize;
 use std::time::Instant;
 use unseam_garment::Garment;
 use unseam_mesh::{Interior, MeshError, MeshOptions, PieceMesh, mesh_garment};
-use unseam_param::{Parameterization, PieceParam};
+use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
 
 /// Options of the sixfold method. Defaults are documented per field.
@@ -195,6 +195,9 @@ pub enum SixfoldError {
         /// What went wrong.
         reason: String,
     },
+    /// The assembled parameterization breaks an invariant of `unseam-param`.
+    #[error(transparent)]
+    Param(#[from] unseam_param::ParamError),
 }
 
 /// Re-meshing rounds that correct the spacing towards the nominal tile size.
@@ -227,8 +230,8 @@ fn output_median_scale(pieces: &[PieceParam], tile_mm: f64) -> f64 {
     let mut values: Vec<(f64, f64)> = pieces
         .iter()
         .flat_map(|pp| {
-            pp.triangles.iter().zip(&pp.uv).map(|(t, uv)| {
-                let [a, b, c] = t.map(|i| pp.vertices[i as usize]);
+            pp.triangles().iter().zip(pp.uv()).map(|(t, uv)| {
+                let [a, b, c] = t.map(|i| pp.vertices()[i as usize]);
                 let area = 0.5 * (b - a).cross(c - a);
                 let area_uv = 0.5 * (uv[1] - uv[0]).cross(uv[2] - uv[0]);
                 ((area_uv.abs() / area.max(f64::MIN_POSITIVE)).sqrt() * tile_mm, area.max(0.0))
@@ -310,7 +313,7 @@ pub fn sixfold(
                 // Smoothing and the boundary row move triangle sizes: calibrate on the output too.
                 // On pieces a few tiles wide the scale jumps with the spacing (whole rows of the
                 // lattice appear or vanish), so the step is damped and the best round is kept.
-                let scale = output_median_scale(&result.parameterization.pieces, tile_mm);
+                let scale = output_median_scale(&result.parameterization.pieces(), tile_mm);
                 let error = (scale - 1.0).abs();
                 if best.as_ref().is_none_or(|(e, ..)| error < *e) {
                     best = Some((error, result, mesh.pieces, mesh_opts));
@@ -391,7 +394,7 @@ fn fit_pieces(
         |pp: &PieceParam| (output_median_scale(std::slice::from_ref(pp), tile_mm) - 1.0).abs();
     let misses: Vec<usize> = result
         .parameterization
-        .pieces
+        .pieces()
         .iter()
         .enumerate()
         .filter(|(_, pp)| piece_error(pp) > PIECE_SCALE_TOLERANCE)
@@ -453,7 +456,8 @@ fn fit_pieces(
         return Ok(result);
     }
     let fitted = sixfold_on_mesh(garment, &pieces, group, tile_mm, opts)?;
-    let fitted_error = (output_median_scale(&fitted.parameterization.pieces, tile_mm) - 1.0).abs();
+    let fitted_error =
+        (output_median_scale(&fitted.parameterization.pieces(), tile_mm) - 1.0).abs();
     Ok(if fitted_error <= error { fitted } else { result })
 }
 
@@ -522,7 +526,7 @@ pub fn sixfold_on_mesh(
         assemble::weighted_percentile(&mut all, 0.95)
     };
     stats.triangles = pieces.iter().map(|p| p.coarse_triangles).sum();
-    stats.output_triangles = pieces.iter().map(|p| p.param.triangles.len()).sum();
+    stats.output_triangles = pieces.iter().map(|p| p.param.triangles().len()).sum();
     stats.curved_triangles_refined = pieces.iter().map(|p| p.refined).sum();
     stats.mean_edge_mm = weighted(|p| p.mean_edge_mm);
     stats.conformal_p95_meshed = pooled(|p| &p.distortion_meshed);
@@ -537,12 +541,12 @@ pub fn sixfold_on_mesh(
     stats.seam_alignment_after = sum(|p| p.alignment_after).fraction();
     stats.timings.tiles_ms = start.elapsed().as_secs_f64() * 1e3;
     stats.timings.total_ms = stats.timings.tiles_ms;
-    let parameterization = Parameterization {
-        method: "sixfold".to_string(),
-        group: group.name,
-        lattice: group.lattice,
+    let parameterization = Parameterization::new(
+        MethodName::Sixfold,
+        group.name,
+        group.lattice,
         tile_mm,
-        pieces: pieces.into_iter().map(|p| p.param).collect::<Vec<PieceParam>>(),
-    };
+        pieces.into_iter().map(|p| p.param).collect::<Vec<PieceParam>>(),
+    )?;
     Ok(SixfoldResult { parameterization, stats })
 }

@@ -19,7 +19,7 @@ pub fn conformal_colour(c: f64) -> [u8; 4] {
 /// Render one piece's heat map from its per-triangle distortion.
 pub fn heat_map(piece: &PieceParam, tris: &[TriangleDistortion]) -> Canvas {
     let fold = |f: fn(f64, f64) -> f64, init: f64| {
-        piece.vertices.iter().fold((init, init), |(x, y), v| (f(x, v.x), f(y, v.y)))
+        piece.vertices().iter().fold((init, init), |(x, y), v| (f(x, v.x), f(y, v.y)))
     };
     let (lo, hi) = (fold(f64::min, f64::INFINITY), fold(f64::max, f64::NEG_INFINITY));
     let (lo, hi) = if lo.0.is_finite() && hi.0.is_finite() {

@@ -33,7 +33,7 @@ pub fn report_html(
     maps: &[String],
 ) -> String {
     let mut h = String::new();
-    let title = format!("unseam report: {} ({})", esc(&garment.name), esc(&m.method));
+    let title = format!("unseam report: {} ({})", esc(&garment.name), esc(m.method.as_str()));
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{title}</title>\n\

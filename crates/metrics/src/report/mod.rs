@@ -100,43 +100,39 @@ pub fn report_files(
         .par_iter()
         .map(|p| param.piece(&p.name).map(|pp| (pp, MeshBoundary::new(pp))))
         .collect();
-    let valid = param.check().is_ok();
     let mut strips = Vec::new();
     let mut maps = Vec::new();
-    if valid {
-        // One locator per piece, shared by every seam of that piece.
-        let locators: Vec<Option<TriangleLocator>> =
-            sides.par_iter().map(|s| s.as_ref().map(|(p, b)| TriangleLocator::new(p, b))).collect();
-        let rendered: Vec<(String, Vec<u8>)> = garment
-            .seams
-            .par_iter()
-            .filter_map(|seam| {
-                let a = locators[seam.a.piece].as_ref()?;
-                let b = locators[seam.b.piece].as_ref()?;
-                let name =
-                    format!("{}~{}", garment.segment_name(seam.a), garment.segment_name(seam.b));
-                let canvas = seam_strip_with(garment, seam, a, b, tile, param.tile_mm);
-                Some((name, canvas.png()))
-            })
-            .collect();
-        for (name, png) in rendered {
-            files.push((strip_path(&name), png));
-            strips.push(name);
-        }
-        let rendered: Vec<(String, Vec<u8>)> = garment
-            .pieces
-            .par_iter()
-            .zip(&sides)
-            .filter_map(|(p, side)| {
-                let (pp, _) = side.as_ref()?;
-                let tris = triangle_distortion(pp, param.tile_mm);
-                Some((p.name.clone(), heat_map(pp, &tris).png()))
-            })
-            .collect();
-        for (name, png) in rendered {
-            files.push((heat_map_path(&name), png));
-            maps.push(name);
-        }
+    // One locator per piece, shared by every seam of that piece.
+    let locators: Vec<Option<TriangleLocator>> =
+        sides.par_iter().map(|s| s.as_ref().map(|(p, b)| TriangleLocator::new(p, b))).collect();
+    let rendered: Vec<(String, Vec<u8>)> = garment
+        .seams
+        .par_iter()
+        .filter_map(|seam| {
+            let a = locators[seam.a.piece].as_ref()?;
+            let b = locators[seam.b.piece].as_ref()?;
+            let name = format!("{}~{}", garment.segment_name(seam.a), garment.segment_name(seam.b));
+            let canvas = seam_strip_with(garment, seam, a, b, tile, param.tile_mm());
+            Some((name, canvas.png()))
+        })
+        .collect();
+    for (name, png) in rendered {
+        files.push((strip_path(&name), png));
+        strips.push(name);
+    }
+    let rendered: Vec<(String, Vec<u8>)> = garment
+        .pieces
+        .par_iter()
+        .zip(&sides)
+        .filter_map(|(p, side)| {
+            let (pp, _) = side.as_ref()?;
+            let tris = triangle_distortion(pp, param.tile_mm());
+            Some((p.name.clone(), heat_map(pp, &tris).png()))
+        })
+        .collect();
+    for (name, png) in rendered {
+        files.push((heat_map_path(&name), png));
+        maps.push(name);
     }
     let page = html::report_html(garment, metrics, run, &strips, &maps);
     files.push((PathBuf::from("report.html"), page.into_bytes()));

@@ -5,6 +5,10 @@
 //! is that box times the DPI, rounded up to whole pixels (so the physical size is exact to one
 //! pixel). Pixel (i, j) is the square [i, i+1) × [j, j+1) with j counted down from the top; its
 //! centre is (i + ½, j + ½). Millimetres have y up, pixels y down.
+//!
+//! The frame is part of a run folder's layout: the renderer writes each piece image on it, and
+//! the drape (which reads the images back as textures) recomputes it from the garment and the
+//! run's settings, so it lives with the parameterization that both of them consume.
 
 use kurbo::Point;
 
