@@ -153,10 +153,11 @@ fn job_dpi(dir: &Path, param: &Parameterization) -> Result<(Option<f64>, Vec<Str
     let job = Job::read(&path)?;
     let mut failures = Vec::new();
     // job.toml keeps the number as given; the parameterization the same f64.
-    if job.tile_mm.to_bits() != param.tile_mm.to_bits() {
+    if job.tile_mm.to_bits() != param.tile_mm().to_bits() {
         failures.push(format!(
             "job.toml has tile_mm {} but parameterization.json {}: the files are not of one run",
-            job.tile_mm, param.tile_mm
+            job.tile_mm,
+            param.tile_mm()
         ));
     }
     Ok((Some(job.dpi), failures))

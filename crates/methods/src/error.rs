@@ -3,16 +3,16 @@
 //! error or its source chain prints exactly what the method said).
 
 use crate::crossfield::LayoutError;
+use crate::naive::NaiveError;
 use crate::shape::ShapeError;
 use crate::sixfold::SixfoldError;
-use unseam_mesh::MeshError;
 
 /// Why a method could not parameterize a garment.
 #[derive(Debug, thiserror::Error)]
 pub enum MethodError {
-    /// Method `naive`: meshing the garment failed.
+    /// Method `naive`.
     #[error(transparent)]
-    Naive(#[from] MeshError),
+    Naive(#[from] NaiveError),
     /// Method `sixfold`.
     #[error(transparent)]
     Sixfold(#[from] SixfoldError),

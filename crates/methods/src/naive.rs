@@ -15,7 +15,7 @@
 
 use unseam_garment::Garment;
 use unseam_mesh::{GarmentMesh, MeshError, MeshOptions, mesh_garment};
-use unseam_param::{Parameterization, PieceParam};
+use unseam_param::{MethodName, ParamError, Parameterization, PieceParam};
 use unseam_wallpaper::Group;
 
 /// Gap between neighbouring pieces on the yardage, mm.
@@ -28,15 +28,27 @@ pub struct NaiveOptions {
     pub mesh: MeshOptions,
 }
 
+/// Why the naive method failed: the garment could not be meshed, or the mapped mesh broke the
+/// parameterization's invariants (a non-finite pattern point from a degenerate tile size).
+#[derive(Debug, thiserror::Error)]
+pub enum NaiveError {
+    /// Meshing the garment failed.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+    /// The parameterization was refused by its checking constructor.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
+
 /// Mesh the garment with `opts.mesh`, then [`naive`].
 pub fn run(
     garment: &Garment,
     group: &Group,
     tile_mm: f64,
     opts: &NaiveOptions,
-) -> Result<Parameterization, MeshError> {
+) -> Result<Parameterization, NaiveError> {
     let mesh = mesh_garment(garment, &opts.mesh)?;
-    Ok(naive(garment, &mesh, group, tile_mm))
+    Ok(naive(garment, &mesh, group, tile_mm)?)
 }
 
 /// Map every piece of `mesh` (one per garment piece, in garment order) as cut from yardage.
@@ -45,7 +57,7 @@ pub fn naive(
     mesh: &GarmentMesh,
     group: &Group,
     tile_mm: f64,
-) -> Parameterization {
+) -> Result<Parameterization, ParamError> {
     let mut cursor = 0.0;
     let pieces = garment
         .pieces
@@ -63,19 +75,8 @@ pub fn naive(
                     t.map(|i| ((pm.vertices[i as usize] + offset).to_vec2() / tile_mm).to_point())
                 })
                 .collect();
-            PieceParam {
-                name: piece.name.clone(),
-                vertices: pm.vertices.clone(),
-                triangles: pm.triangles.clone(),
-                uv,
-            }
+            PieceParam::new(piece.name.clone(), pm.vertices.clone(), pm.triangles.clone(), uv)
         })
-        .collect();
-    Parameterization {
-        method: "naive".into(),
-        group: group.name,
-        lattice: group.lattice,
-        tile_mm,
-        pieces,
-    }
+        .collect::<Result<Vec<_>, _>>()?;
+    Parameterization::new(MethodName::Naive, group.name, group.lattice, tile_mm, pieces)
 }

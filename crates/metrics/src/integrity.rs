@@ -148,7 +148,7 @@ pub fn check_integrity(
         }
     }
     found.extend(orientation(param));
-    found.extend(print_size(param.tile_mm, dpi));
+    found.extend(print_size(param.tile_mm(), dpi));
     found
 }
 
@@ -156,16 +156,16 @@ pub fn check_integrity(
 fn piece_set(garment: &Garment, param: &Parameterization) -> Vec<Violation> {
     let mut found = Vec::new();
     for gp in &garment.pieces {
-        match param.pieces.iter().filter(|p| p.name == gp.name).count() {
+        match param.pieces().iter().filter(|p| p.name() == gp.name).count() {
             0 => found.push(Violation::MissingPiece(gp.name.clone())),
             1 => {}
             count => found.push(Violation::DuplicatePiece { piece: gp.name.clone(), count }),
         }
     }
     let mut unknown: Vec<&str> = param
-        .pieces
+        .pieces()
         .iter()
-        .map(|p| p.name.as_str())
+        .map(|p| p.name())
         .filter(|n| !garment.pieces.iter().any(|g| g.name == *n))
         .collect();
     unknown.dedup();
@@ -176,10 +176,10 @@ fn piece_set(garment: &Garment, param: &Parameterization) -> Vec<Violation> {
 /// Rule 4: counter-clockwise triangles (signed area > 0 in mm).
 fn orientation(param: &Parameterization) -> Vec<Violation> {
     param
-        .pieces
+        .pieces()
         .iter()
         .filter_map(|p| {
-            let bad: Vec<usize> = (0..p.triangles.len())
+            let bad: Vec<usize> = (0..p.triangles().len())
                 .filter(|&t| {
                     let [a, b, c] = p.triangle_xy(t);
                     let ccw = (b - a).cross(c - a) > 0.0;
@@ -187,7 +187,7 @@ fn orientation(param: &Parameterization) -> Vec<Violation> {
                 })
                 .collect();
             let first = *bad.first()?;
-            Some(Violation::Orientation { piece: p.name.clone(), count: bad.len(), first })
+            Some(Violation::Orientation { piece: p.name().to_string(), count: bad.len(), first })
         })
         .collect()
 }

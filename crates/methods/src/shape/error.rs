@@ -71,4 +71,7 @@ pub enum ShapeError {
         /// Its count.
         in_piece: usize,
     },
+    /// The parameterization breaks an invariant of `unseam-param`.
+    #[error(transparent)]
+    Param(#[from] unseam_param::ParamError),
 }

@@ -67,7 +67,7 @@ use start::Start;
 use std::time::Instant;
 use unseam_garment::Garment;
 use unseam_mesh::{GarmentMesh, mesh_garment};
-use unseam_param::{Parameterization, PieceParam};
+use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
 
 /// Run the method on a garment: mesh it, then [`shape_on_mesh`].
@@ -148,7 +148,7 @@ pub fn shape_with_stages(
     let flips_boundary = folds::boundary_corner_violations(mesh, &rigid, &boundary.bnd);
     let untangled = folds::untangle_folds(mesh, &roles, &mut x, tile_mm, flips_boundary);
     refuse_folds(garment, &untangled, opts)?;
-    let parameterization = parameterization(garment, mesh, group, tile_mm, &untangled.uv);
+    let parameterization = parameterization(garment, mesh, group, tile_mm, &untangled.uv)?;
     let report = ShapeReport {
         rotation: rot,
         translation: placed,
@@ -231,25 +231,19 @@ fn parameterization(
     group: &Group,
     tile_mm: f64,
     uv: &[Vec<Point>],
-) -> Parameterization {
+) -> Result<Parameterization, ShapeError> {
     let pieces = (0..garment.pieces.len())
         .map(|p| {
             let pm = &mesh.pieces[p];
-            PieceParam {
-                name: garment.pieces[p].name.clone(),
-                vertices: pm.vertices.clone(),
-                triangles: pm.triangles.clone(),
-                uv: pm.triangles.iter().map(|t| t.map(|i| uv[p][i as usize])).collect(),
-            }
+            PieceParam::new(
+                garment.pieces[p].name.clone(),
+                pm.vertices.clone(),
+                pm.triangles.clone(),
+                pm.triangles.iter().map(|t| t.map(|i| uv[p][i as usize])).collect(),
+            )
         })
-        .collect();
-    Parameterization {
-        method: "shape".into(),
-        group: group.name,
-        lattice: group.lattice,
-        tile_mm,
-        pieces,
-    }
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Parameterization::new(MethodName::Shape, group.name, group.lattice, tile_mm, pieces)?)
 }
 
 /// The seams `shape` left discontinuous, as warnings (from the report's unmatched seams).

@@ -384,12 +384,12 @@ pub fn piece(
         }
     }
     Ok(PieceOutcome {
-        param: PieceParam {
-            name: garment.pieces[pi].name.clone(),
-            vertices: out.vertices,
-            triangles: out.triangles,
-            uv: out.uv,
-        },
+        param: PieceParam::new(
+            garment.pieces[pi].name.clone(),
+            out.vertices,
+            out.triangles,
+            out.uv,
+        )?,
         coarse_triangles: triangles.len(),
         refined: refined_count,
         area_mm2: coarse.distortion_final.iter().map(|d| d.1).sum(),

@@ -52,4 +52,7 @@ pub enum SixfoldError {
         /// What went wrong.
         reason: String,
     },
+    /// The assembled parameterization breaks an invariant of `unseam-param`.
+    #[error(transparent)]
+    Param(#[from] unseam_param::ParamError),
 }

@@ -54,7 +54,7 @@ use scale_fit::{median_scale, output_median_scale};
 use std::time::Instant;
 use unseam_garment::Garment;
 use unseam_mesh::{Interior, MeshOptions, PieceMesh, mesh_garment};
-use unseam_param::{Parameterization, PieceParam};
+use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
 
 /// Re-meshing rounds that correct the spacing towards the nominal tile size.
@@ -129,7 +129,7 @@ pub fn sixfold(
                 // Smoothing and the boundary row move triangle sizes: calibrate on the output too.
                 // On pieces a few tiles wide the scale jumps with the spacing (whole rows of the
                 // lattice appear or vanish), so the step is damped and the best round is kept.
-                let scale = output_median_scale(&result.parameterization.pieces, tile_mm);
+                let scale = output_median_scale(&result.parameterization.pieces(), tile_mm);
                 let error = (scale - 1.0).abs();
                 if best.as_ref().is_none_or(|(e, ..)| error < *e) {
                     best = Some((error, result, mesh.pieces, mesh_opts));
@@ -190,7 +190,8 @@ fn fit_pieces(
         return Ok(result);
     };
     let fitted = sixfold_on_mesh(garment, &pieces, group, tile_mm, opts)?;
-    let fitted_error = (output_median_scale(&fitted.parameterization.pieces, tile_mm) - 1.0).abs();
+    let fitted_error =
+        (output_median_scale(&fitted.parameterization.pieces(), tile_mm) - 1.0).abs();
     Ok(if fitted_error <= error { fitted } else { result })
 }
 
@@ -225,13 +226,13 @@ pub fn sixfold_on_mesh(
     let mut stats = stats::summarise(&pieces);
     stats.timings.tiles_ms = start.elapsed().as_secs_f64() * 1e3;
     stats.timings.total_ms = stats.timings.tiles_ms;
-    let parameterization = Parameterization {
-        method: "sixfold".to_string(),
-        group: group.name,
-        lattice: group.lattice,
+    let parameterization = Parameterization::new(
+        MethodName::Sixfold,
+        group.name,
+        group.lattice,
         tile_mm,
-        pieces: pieces.into_iter().map(|p| p.param).collect::<Vec<PieceParam>>(),
-    };
+        pieces.into_iter().map(|p| p.param).collect::<Vec<PieceParam>>(),
+    )?;
     Ok(SixfoldResult { parameterization, stats })
 }
 

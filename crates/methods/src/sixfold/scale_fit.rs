@@ -39,8 +39,8 @@ pub(crate) fn output_median_scale(pieces: &[PieceParam], tile_mm: f64) -> f64 {
     let mut values: Vec<(f64, f64)> = pieces
         .iter()
         .flat_map(|pp| {
-            pp.triangles.iter().zip(&pp.uv).map(|(t, uv)| {
-                let [a, b, c] = t.map(|i| pp.vertices[i as usize]);
+            pp.triangles().iter().zip(pp.uv()).map(|(t, uv)| {
+                let [a, b, c] = t.map(|i| pp.vertices()[i as usize]);
                 let area = 0.5 * (b - a).cross(c - a);
                 let area_uv = 0.5 * (uv[1] - uv[0]).cross(uv[2] - uv[0]);
                 ((area_uv.abs() / area.max(f64::MIN_POSITIVE)).sqrt() * tile_mm, area.max(0.0))
@@ -87,7 +87,7 @@ pub(crate) fn refit_pieces(
 ) -> Option<Vec<PieceMesh>> {
     let misses: Vec<usize> = result
         .parameterization
-        .pieces
+        .pieces()
         .iter()
         .enumerate()
         .filter(|(_, pp)| piece_error(pp, tile_mm) > PIECE_SCALE_TOLERANCE)

@@ -70,7 +70,7 @@ pub(crate) fn summarise(pieces: &[PieceOutcome]) -> SixfoldStats {
         weighted_percentile(&mut all, 0.95)
     };
     stats.triangles = pieces.iter().map(|p| p.coarse_triangles).sum();
-    stats.output_triangles = pieces.iter().map(|p| p.param.triangles.len()).sum();
+    stats.output_triangles = pieces.iter().map(|p| p.param.triangles().len()).sum();
     stats.curved_triangles_refined = pieces.iter().map(|p| p.refined).sum();
     stats.mean_edge_mm = weighted(|p| p.mean_edge_mm);
     stats.conformal_p95_meshed = pooled(|p| &p.distortion_meshed);
