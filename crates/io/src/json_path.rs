@@ -82,6 +82,7 @@ pub fn json_path_at(text: &str, line: usize, column: usize) -> String {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)] // tests may unwrap
 mod tests {
     use super::*;
 

@@ -188,6 +188,7 @@ impl Drop for FolderLock {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)] // tests may unwrap
 mod tests {
     use super::*;
 

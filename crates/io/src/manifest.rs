@@ -315,6 +315,7 @@ fn finding_path(f: &Finding) -> &str {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)] // tests may unwrap
 mod tests {
     use super::*;
 

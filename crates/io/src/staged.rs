@@ -263,6 +263,7 @@ fn clean_up(target: &Path) -> Result<Vec<String>, IoError> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)] // tests may unwrap
 mod tests {
     use super::*;
 
