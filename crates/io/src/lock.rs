@@ -21,7 +21,7 @@ pub struct FolderLock {
     path: PathBuf,
 }
 
-/// A stale lock that [`FolderLock::acquire`] removed.
+/// A stale lock that taking a [`FolderLock`] removed.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct StaleLock {
     /// The lock file.
