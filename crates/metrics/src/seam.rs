@@ -75,7 +75,7 @@ pub struct SeamSample {
 
 /// Linear part of an isometry.
 fn linear(g: &unseam_wallpaper::Isometry) -> Linear2 {
-    Linear2 { col_x: g.col_x, col_y: g.col_y }
+    Linear2 { col_x: g.col_x(), col_y: g.col_y() }
 }
 
 fn frobenius(c0: kurbo::Vec2, c1: kurbo::Vec2) -> f64 {

@@ -22,9 +22,10 @@
 //! nearest edge (same candidates, same arithmetic, same tie rule).
 
 use crate::frame::PieceFrame;
-use crate::prepared::{RasterTriangle, UvMap};
+use crate::prepared::RasterTriangle;
 use kurbo::{Point, Vec2};
 use std::collections::HashMap;
+use unseam_geom::{Affine, AffineColumns};
 use unseam_param::PieceParam;
 
 const NONE: u32 = u32::MAX;
@@ -48,7 +49,7 @@ pub struct BoundaryEdge {
     /// Arclength along its loop at `a`, pixels.
     pub s_px: f64,
     /// The conformal extension of the boundary values outward (see [`edge_map`]).
-    pub map: UvMap,
+    pub map: Affine,
 }
 
 /// The map used outside edge a→b: along the edge it interpolates the edge's two pattern points
@@ -56,7 +57,7 @@ pub struct BoundaryEdge {
 /// along-edge derivative turned by 90° (conformal), with the orientation `sign` of the
 /// triangle's map. Taking the triangle's own derivative across the edge instead would be exact
 /// for a well-shaped triangle but turns a sliver's steep gradient into a smeared band.
-pub fn edge_map(a: Point, b: Point, ua: Point, ub: Point, outward: Vec2, sign: f64) -> UvMap {
+pub fn edge_map(a: Point, b: Point, ua: Point, ub: Point, outward: Vec2, sign: f64) -> Affine {
     let d = b - a;
     let len = d.hypot();
     let t = d / len;
@@ -66,7 +67,7 @@ pub fn edge_map(a: Point, b: Point, ua: Point, ub: Point, outward: Vec2, sign: f
     let ln = Vec2::new(-lt.y, lt.x) * (sign * h);
     let dx = lt * t.x + ln * outward.x;
     let dy = lt * t.y + ln * outward.y;
-    UvMap { origin: ua - dx * a.x - dy * a.y, dx, dy }
+    Affine::from_columns(dx, dy, (ua - dx * a.x - dy * a.y).to_vec2())
 }
 
 /// Result of a nearest-boundary query.
@@ -118,7 +119,7 @@ impl BoundaryEdges {
             .map(|(i, p)| *canon.entry((p.x.to_bits(), p.y.to_bits())).or_insert(i as u32))
             .collect();
         // Orientation of the piece's map (pattern area over pixel area), for degenerate triangles.
-        let piece_sign = triangles.iter().map(|t| t.map.dx.cross(t.map.dy)).sum::<f64>().signum();
+        let piece_sign = triangles.iter().map(|t| t.map.determinant()).sum::<f64>().signum();
         // An edge is on the boundary when exactly one triangle uses it (in either direction).
         let key = |a: u32, b: u32| if a < b { (a, b) } else { (b, a) };
         let mut uses: HashMap<(u32, u32), u32> = HashMap::with_capacity(piece.triangles.len() * 2);
@@ -151,7 +152,7 @@ impl BoundaryEdges {
                 }
                 let sign = triangles
                     .get(tri_of_mesh[t] as usize)
-                    .map_or(piece_sign, |tr| tr.map.dx.cross(tr.map.dy).signum());
+                    .map_or(piece_sign, |tr| tr.map.determinant().signum());
                 let map = edge_map(a, b, ua, ub, n, if sign == 0.0 { 1.0 } else { sign });
                 // Orient a→b with the interior on the left in mm: the mesh triangles are CCW in
                 // mm, so a triangle's own edge order already does this.
@@ -291,7 +292,7 @@ impl BoundaryEdges {
     }
 
     /// The extended map at `p` whose nearest boundary point is `n`.
-    pub fn extension(&self, p: Point, n: Nearest) -> UvMap {
+    pub fn extension(&self, p: Point, n: Nearest) -> Affine {
         let e = &self.edges[n.edge as usize];
         let map_of = |k: u32| self.edges.get(k as usize).map(|e| e.map);
         let own = e.map;
@@ -314,7 +315,7 @@ impl BoundaryEdges {
             return own;
         }
         let w = (n_in.cross(d).atan2(n_in.dot(d)) / total).clamp(0.0, 1.0);
-        let (u_in, u_out) = (m_in.at(v), m_out.at(v));
+        let (u_in, u_out) = (m_in.apply_translation_first(v), m_out.apply_translation_first(v));
         let scale = 1.0 + u_in.to_vec2().hypot();
         if (u_in - u_out).hypot() > 1e-6 * scale {
             return if w < 0.5 { m_in } else { m_out };

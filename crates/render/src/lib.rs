@@ -11,9 +11,7 @@
 
 mod allowance;
 mod allowance_rows;
-mod canvas;
 mod error;
-mod font;
 mod frame;
 mod glb;
 mod layout;
@@ -29,10 +27,9 @@ mod print;
 mod rasterize;
 
 pub use allowance::{BoundaryEdge, BoundaryEdges, Nearest};
-pub use canvas::Canvas;
 pub use error::RenderError;
 pub use frame::{MM_PER_INCH, PieceFrame};
-pub use glb::{GlbPiece, garment_glb, glb_container};
+pub use glb::{Attributes, GlbPiece, GlbWriter, garment_glb};
 pub use layout::{Layout, Placed, pack};
 pub use marks::{CUT_WIDTH_MM, Marks, PieceMarks, STITCH_WIDTH_MM};
 pub use mesh_figure::seam_label;
@@ -42,7 +39,8 @@ pub use overview::{LAYOUT_PNG_DPI, PREVIEW_WIDTH_PX, layout_png, prepare_pieces,
 pub use pdf::{PT_PER_MM, layout_pdf};
 pub use png_out::{PngRows, encode_png, pixels_per_metre};
 pub use prepared::{
-    MAX_SIDE_PX, PreparedPiece, RasterOptions, RasterTriangle, UvMap, prepare_piece,
+    MAX_SIDE_PX, PreparedPiece, RasterOptions, RasterTriangle, prepare_piece, triangle_map,
 };
 pub use print::{PdfImage, PrintedPiece, render_print};
 pub use rasterize::{RasterStats, coverage_counts, rasterize_piece, rasterize_to_rgba};
+pub use unseam_canvas::Canvas;

@@ -8,12 +8,12 @@
 //! band with tiny-skia; afterwards alpha is restored to the cut piece's, so marks never leak past
 //! the cut line.
 
-use crate::font;
 use crate::prepared::PreparedPiece;
 use kurbo::{Point, Vec2};
 use tiny_skia::{
     FillRule, Paint, Path, PathBuilder, PixmapMut, Rect, Stroke, StrokeDash, Transform,
 };
+use unseam_canvas::FONT_5X7;
 use unseam_garment::Garment;
 
 /// Which marks to draw.
@@ -149,18 +149,18 @@ impl PieceMarks {
             let c = Point::new(cx / area, cy / area);
             let dot = (8.0 / 7.0 * k) as f32;
             let name = prepared.name.to_ascii_uppercase();
-            let name_w = font::text_width_dots(&name) as f32 * dot;
+            let name_w = FONT_5X7.text_width(&name) as f32 * dot;
             let bar_w = (100.0 * k) as f32;
             let bar_h = (3.0 * k) as f32;
             let gap = (2.0 * k) as f32;
-            let label_h = font::GLYPH_H as f32 * dot;
+            let label_h = FONT_5X7.glyph_h as f32 * dot;
             let card_w = name_w.max(bar_w) + 2.0 * gap;
             let card_h = 2.0 * label_h + bar_h + 4.0 * gap;
             let (x0, y0) = (c.x as f32 - card_w / 2.0, c.y as f32 - card_h / 2.0);
             if let Some(r) = Rect::from_xywh(x0, y0, card_w, card_h) {
                 fills.push((PathBuilder::from_rect(r), [255, 255, 255, 255]));
             }
-            if let Some(p) = font::text_path(&name, c.x as f32 - name_w / 2.0, y0 + gap, dot) {
+            if let Some(p) = FONT_5X7.path(&name, c.x as f32 - name_w / 2.0, y0 + gap, dot) {
                 fills.push((p, [0, 0, 0, 255]));
             }
             let bx = c.x as f32 - bar_w / 2.0;
@@ -186,8 +186,8 @@ impl PieceMarks {
                 }
             }
             let label = "10 CM";
-            let lw = font::text_width_dots(label) as f32 * dot;
-            if let Some(p) = font::text_path(label, c.x as f32 - lw / 2.0, by + bar_h + gap, dot) {
+            let lw = FONT_5X7.text_width(label) as f32 * dot;
+            if let Some(p) = FONT_5X7.path(label, c.x as f32 - lw / 2.0, by + bar_h + gap, dot) {
                 fills.push((p, [0, 0, 0, 255]));
             }
         }

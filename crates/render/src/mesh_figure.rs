@@ -8,10 +8,10 @@
 //! the output is deterministic. y is up in pattern space and down in the images.
 
 use crate::error::RenderError;
-use crate::font::{GLYPH_H, text_path, text_width_dots};
 use kurbo::Point;
 use std::fmt::Write;
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
+use unseam_canvas::FONT_5X7;
 
 /// Largest PNG side the figure will draw (pixels).
 pub const MAX_FIGURE_SIDE_PX: u32 = 16_384;
@@ -320,11 +320,12 @@ pub fn mesh_png(fig: &MeshFigure, px_per_mm: f64) -> Result<Vec<u8>, RenderError
     )
 }
 
-/// Dot-font text centred at (x, y), `height` pixels tall, on a white backing box.
+/// Dot-font text in capitals centred at (x, y), `height` pixels tall, on a white backing box.
 fn draw_text(pixmap: &mut Pixmap, text: &str, x: f32, y: f32, height: f32, rgb: [u8; 3]) {
-    let dot = (height / GLYPH_H as f32).max(1.0);
-    let w = text_width_dots(text) as f32 * dot;
-    let h = GLYPH_H as f32 * dot;
+    let text = text.to_ascii_uppercase();
+    let dot = (height / FONT_5X7.glyph_h as f32).max(1.0);
+    let w = FONT_5X7.text_width(&text) as f32 * dot;
+    let h = FONT_5X7.glyph_h as f32 * dot;
     let (left, top) = (x - 0.5 * w, y - 0.5 * h);
     if let Some(rect) =
         tiny_skia::Rect::from_xywh(left - dot, top - dot, w + 2.0 * dot, h + 2.0 * dot)
@@ -333,7 +334,7 @@ fn draw_text(pixmap: &mut Pixmap, text: &str, x: f32, y: f32, height: f32, rgb: 
         white.set_color_rgba8(255, 255, 255, 230);
         pixmap.fill_rect(rect, &white, Transform::identity(), None);
     }
-    if let Some(path) = text_path(text, left, top, dot) {
+    if let Some(path) = FONT_5X7.path(&text, left, top, dot) {
         let mut paint = Paint::default();
         paint.set_color_rgba8(rgb[0], rgb[1], rgb[2], 255);
         pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), None);

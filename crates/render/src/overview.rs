@@ -2,12 +2,12 @@
 //! physical size is still exact) and `preview.png` (every piece side by side with its name and a
 //! label "S<n>" at the middle of both sides of seam n, so a sewer can see which edges meet).
 
-use crate::canvas::Canvas;
 use crate::error::RenderError;
 use crate::layout::Layout;
 use crate::png_out::encode_png;
 use crate::prepared::{PreparedPiece, RasterOptions, prepare_piece};
 use crate::rasterize::rasterize_to_rgba;
+use unseam_canvas::{Canvas, FONT_5X7};
 use unseam_garment::{ARCLEN_ACCURACY_MM, Garment};
 use unseam_param::Parameterization;
 use unseam_wallpaper::Tile;
@@ -68,7 +68,7 @@ pub fn layout_png(
         );
         canvas.label(&p.name, x as f32 + 4.0, y as f32 + 4.0, 2.0, [0, 0, 0]);
     }
-    encode_png(&canvas.rgba, canvas.width, canvas.height, LAYOUT_PNG_DPI, "layout.png")
+    encode_png(canvas.bytes(), canvas.width, canvas.height, LAYOUT_PNG_DPI, "layout.png")
 }
 
 /// `preview.png`: all pieces small, side by side in rows, named, with seam labels.
@@ -120,7 +120,7 @@ pub fn preview_png(
             let q = seg.curve.point_at_normalized_arclen(0.5, ARCLEN_ACCURACY_MM);
             let (p, &(x, y)) = (&small[side.piece], &places[side.piece]);
             let c = p.frame.to_px(q);
-            let tw = crate::font::text_width_dots(&text) as f64 * 2.0;
+            let tw = FONT_5X7.text_width(&text) as f64 * 2.0;
             canvas.label(
                 &text,
                 (x + c.x - tw / 2.0) as f32,
@@ -130,5 +130,5 @@ pub fn preview_png(
             );
         }
     }
-    encode_png(&canvas.rgba, canvas.width, canvas.height, dpi, "preview.png")
+    encode_png(canvas.bytes(), canvas.width, canvas.height, dpi, "preview.png")
 }

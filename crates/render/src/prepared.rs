@@ -2,64 +2,38 @@
 //! pixel → pattern point, binned into row bands; its boundary edges for the seam allowance.
 //!
 //! Within a triangle, barycentric interpolation of the corner pattern points *is* an affine map
-//! u(x) = o + x·∂u/∂x + y·∂u/∂y; precomputing it once per triangle makes a pixel cost two
-//! multiply-adds, and its two columns are exactly the sampler's footprint (pattern step of one
-//! pixel to the right and one pixel down).
+//! u(x) = o + x·∂u/∂x + y·∂u/∂y (an [`Affine`], summed in that order); precomputing it once per
+//! triangle makes a pixel cost two multiply-adds, and its two columns are exactly the sampler's
+//! footprint (pattern step of one pixel to the right and one pixel down).
 
 use crate::allowance::BoundaryEdges;
 use crate::error::RenderError;
 use crate::frame::PieceFrame;
-use kurbo::{Point, Vec2};
+use kurbo::Point;
+use unseam_geom::{Affine, AffineColumns};
 use unseam_param::PieceParam;
 
 /// Largest piece image side accepted, in pixels (PNG allows 2³¹; beyond this a print is surely a
 /// units mistake, and 300 DPI over 4 m is 47 000 px).
 pub const MAX_SIDE_PX: u64 = 60_000;
 
-/// Affine map from pixel coordinates to pattern space: u(p) = origin + p.x·dx + p.y·dy.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct UvMap {
-    /// Pattern point of pixel coordinate (0, 0).
-    pub origin: Point,
-    /// Pattern step of one pixel to the right.
-    pub dx: Vec2,
-    /// Pattern step of one pixel down.
-    pub dy: Vec2,
-}
-
-impl UvMap {
-    /// Pattern point at pixel coordinate `p`.
-    #[inline]
-    pub fn at(&self, p: Point) -> Point {
-        self.origin + self.dx * p.x + self.dy * p.y
+/// The pixel → pattern map interpolating pattern points `uv` at pixel corners `c` (columns: the
+/// pattern step of one pixel to the right and one pixel down; translation: the pattern point of
+/// pixel coordinate (0, 0)), or None when the triangle has no area in pixels.
+pub fn triangle_map(c: [Point; 3], uv: [Point; 3]) -> Option<Affine> {
+    // Solve L·(c1 − c0) = uv1 − uv0, L·(c2 − c0) = uv2 − uv0 for the 2×2 map L = U·M⁻¹,
+    // M = [c1 − c0 | c2 − c0]; then origin = uv0 − L·c0.
+    let (e1, e2) = (c[1] - c[0], c[2] - c[0]);
+    let det = e1.x * e2.y - e2.x * e1.y;
+    if det == 0.0 || !det.is_finite() {
+        return None;
     }
-
-    /// The map (1 − t)·self + t·other (maps form a vector space; used to blend two extensions).
-    pub fn lerp(&self, other: &UvMap, t: f64) -> UvMap {
-        UvMap {
-            origin: self.origin.lerp(other.origin, t),
-            dx: self.dx.lerp(other.dx, t),
-            dy: self.dy.lerp(other.dy, t),
-        }
-    }
-
-    /// The map interpolating pattern points `uv` at pixel corners `c`, or None when the triangle
-    /// has no area in pixels.
-    pub fn from_triangle(c: [Point; 3], uv: [Point; 3]) -> Option<UvMap> {
-        // Solve L·(c1 − c0) = uv1 − uv0, L·(c2 − c0) = uv2 − uv0 for the 2×2 map L = U·M⁻¹,
-        // M = [c1 − c0 | c2 − c0]; then origin = uv0 − L·c0.
-        let (e1, e2) = (c[1] - c[0], c[2] - c[0]);
-        let det = e1.x * e2.y - e2.x * e1.y;
-        if det == 0.0 || !det.is_finite() {
-            return None;
-        }
-        let (f1, f2) = (uv[1] - uv[0], uv[2] - uv[0]);
-        // M⁻¹ = [[e2.y, −e2.x], [−e1.y, e1.x]] / det; L's columns are L·(1,0) and L·(0,1).
-        let dx = (f1 * e2.y - f2 * e1.y) / det;
-        let dy = (f2 * e1.x - f1 * e2.x) / det;
-        let origin = uv[0] - dx * c[0].x - dy * c[0].y;
-        Some(UvMap { origin, dx, dy })
-    }
+    let (f1, f2) = (uv[1] - uv[0], uv[2] - uv[0]);
+    // M⁻¹ = [[e2.y, −e2.x], [−e1.y, e1.x]] / det; L's columns are L·(1,0) and L·(0,1).
+    let dx = (f1 * e2.y - f2 * e1.y) / det;
+    let dy = (f2 * e1.x - f1 * e2.x) / det;
+    let origin = uv[0] - dx * c[0].x - dy * c[0].y;
+    Some(Affine::from_columns(dx, dy, origin.to_vec2()))
 }
 
 /// One triangle in pixel coordinates, corners ordered so that (c1 − c0) × (c2 − c0) > 0.
@@ -67,8 +41,9 @@ impl UvMap {
 pub struct RasterTriangle {
     /// Corners, pixels.
     pub corners: [Point; 3],
-    /// Pixel → pattern map.
-    pub map: UvMap,
+    /// Pixel → pattern map ([`triangle_map`]; evaluated as
+    /// [`AffineColumns::apply_translation_first`]).
+    pub map: Affine,
 }
 
 /// Options of the rasterizer.
@@ -163,7 +138,7 @@ pub fn prepare_piece(
             c.swap(1, 2);
             uv.swap(1, 2);
         }
-        if let Some(map) = UvMap::from_triangle(c, uv) {
+        if let Some(map) = triangle_map(c, uv) {
             tri_of_mesh[t] = triangles.len() as u32;
             triangles.push(RasterTriangle { corners: c, map });
         }

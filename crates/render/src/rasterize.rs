@@ -26,10 +26,11 @@ use crate::allowance::Nearest;
 use crate::allowance_rows::{NONE as NONE_EDGE, RowNearest};
 use crate::error::RenderError;
 use crate::marks::PieceMarks;
-use crate::prepared::{PreparedPiece, RasterTriangle, UvMap};
+use crate::prepared::{PreparedPiece, RasterTriangle};
 use kurbo::Point;
 use rayon::prelude::*;
-use unseam_geom::{Orientation, orient2d};
+use unseam_canvas::{ceil_i64, floor_i64};
+use unseam_geom::{Affine, AffineColumns, Orientation, orient2d};
 use unseam_wallpaper::Tile;
 
 /// What a rasterization did.
@@ -73,21 +74,6 @@ fn covers(a: Point, b: Point, p: Point) -> bool {
         Orientation::Right => false,
         Orientation::On => dy > 0.0 || (dy == 0.0 && dx < 0.0),
     }
-}
-
-/// ⌊v⌋ as an integer (saturating; NaN → 0) without a libm call: the target has no rounding
-/// instruction by default, and `f64::floor` is then a function call per use.
-#[inline]
-pub(crate) fn floor_i64(v: f64) -> i64 {
-    let i = v as i64;
-    if (i as f64) > v { i.saturating_sub(1) } else { i }
-}
-
-/// ⌈v⌉ as an integer (saturating; NaN → 0), like [`floor_i64`].
-#[inline]
-pub(crate) fn ceil_i64(v: f64) -> i64 {
-    let i = v as i64;
-    if (i as f64) < v { i.saturating_add(1) } else { i }
 }
 
 /// Call `span(r, lo, hi)` for every row `y0 + r` of the band (`h` rows, `w` wide) with the
@@ -199,9 +185,10 @@ pub fn coverage_counts(piece: &PreparedPiece) -> Vec<u8> {
 /// columns as the footprint, alpha 255 (the print is opaque inside the cut piece whatever the
 /// tile's alpha).
 #[inline]
-fn sample_run(tile: &Tile, m: &UvMap, x0: usize, py: f64, out: &mut [[u8; 4]]) {
-    let p0 = m.at(Point::new(x0 as f64 + 0.5, py));
-    tile.sample_row(p0, m.dx, m.dx, m.dy, out);
+fn sample_run(tile: &Tile, m: &Affine, x0: usize, py: f64, out: &mut [[u8; 4]]) {
+    let p0 = m.apply_translation_first(Point::new(x0 as f64 + 0.5, py));
+    let (dx, dy) = (m.col_x(), m.col_y());
+    tile.sample_row(p0, dx, dx, dy, out);
     for o in out {
         o[3] = 255;
     }
@@ -360,20 +347,4 @@ pub fn rasterize_to_rgba(
         Ok(())
     })?;
     Ok((out, stats))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::{ceil_i64, floor_i64};
-
-    #[test]
-    fn integer_floor_and_ceil_match_libm() {
-        for v in [-2.5, -2.0, -1e-300, -0.0, 0.0, 0.4999, 0.5, 1.0, 7.25, 1e15 + 0.5, -1e15 - 0.5] {
-            assert_eq!(floor_i64(v), v.floor() as i64, "floor {v}");
-            assert_eq!(ceil_i64(v), v.ceil() as i64, "ceil {v}");
-        }
-        assert_eq!(floor_i64(f64::INFINITY), i64::MAX);
-        assert_eq!(ceil_i64(f64::NEG_INFINITY), i64::MIN);
-        assert_eq!(floor_i64(f64::NAN), 0);
-    }
 }

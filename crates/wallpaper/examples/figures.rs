@@ -6,78 +6,40 @@
 //! `docs/images` of the workspace).
 
 use std::path::{Path, PathBuf};
+use unseam_canvas::{Canvas, FONT_5X7};
 use unseam_geom::{Point, Vec2};
 use unseam_wallpaper::{Group, GroupName, Tile, encode_png};
 
-/// A 5×7 bitmap font for the characters of the group names.
-fn glyph(c: char) -> [&'static str; 7] {
-    match c {
-        'p' => [".....", "####.", "#...#", "#...#", "####.", "#....", "#...."],
-        'm' => [".....", ".....", "##.#.", "#.#.#", "#.#.#", "#.#.#", "#.#.#"],
-        'g' => [".....", ".####", "#...#", "#...#", ".####", "....#", "####."],
-        'c' => [".....", ".....", ".###.", "#....", "#....", "#....", ".###."],
-        '1' => ["..#..", ".##..", "..#..", "..#..", "..#..", "..#..", ".###."],
-        '2' => [".###.", "#...#", "....#", "...#.", "..#..", ".#...", "#####"],
-        '3' => ["####.", "....#", "....#", ".###.", "....#", "....#", "####."],
-        '4' => ["...#.", "..##.", ".#.#.", "#..#.", "#####", "...#.", "...#."],
-        '6' => [".###.", "#....", "#....", "####.", "#...#", "#...#", ".###."],
-        _ => ["....."; 7],
-    }
-}
-
-struct Canvas {
-    w: usize,
-    h: usize,
-    px: Vec<[u8; 4]>,
-}
-
-impl Canvas {
-    fn new(w: usize, h: usize, bg: [u8; 4]) -> Canvas {
-        Canvas { w, h, px: vec![bg; w * h] }
-    }
-    fn blend(&mut self, x: usize, y: usize, c: [u8; 3], a: f64) {
-        if x < self.w && y < self.h && a > 0.0 {
-            let p = &mut self.px[y * self.w + x];
-            for k in 0..3 {
-                p[k] = (p[k] as f64 + (c[k] as f64 - p[k] as f64) * a.min(1.0)).round() as u8;
-            }
-        }
-    }
-    fn text(&mut self, s: &str, x0: usize, y0: usize, scale: usize, c: [u8; 3]) {
-        for (n, ch) in s.chars().enumerate() {
-            for (r, row) in glyph(ch).iter().enumerate() {
-                for (q, b) in row.chars().enumerate() {
-                    if b == '#' {
-                        for dy in 0..scale {
-                            for dx in 0..scale {
-                                self.blend(
-                                    x0 + (n * 6 + q) * scale + dx,
-                                    y0 + r * scale + dy,
-                                    c,
-                                    1.0,
-                                );
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-    fn save(&self, path: &Path) {
-        match encode_png(&self.px, self.w as u32, self.h as u32) {
-            Ok(bytes) => {
-                if let Err(e) = std::fs::write(path, bytes) {
-                    eprintln!("cannot write {}: {e}", path.display());
-                    std::process::exit(2);
-                }
-                println!("wrote {}", path.display());
-            }
-            Err(e) => {
-                eprintln!("cannot encode {}: {e}", path.display());
+/// Write `canvas` as a PNG to `path`, or exit with code 2.
+fn save(canvas: &Canvas, path: &Path) {
+    match encode_png(&canvas.rgba, canvas.width, canvas.height) {
+        Ok(bytes) => {
+            if let Err(e) = std::fs::write(path, bytes) {
+                eprintln!("cannot write {}: {e}", path.display());
                 std::process::exit(2);
             }
+            println!("wrote {}", path.display());
+        }
+        Err(e) => {
+            eprintln!("cannot encode {}: {e}", path.display());
+            std::process::exit(2);
         }
     }
+}
+
+/// Set pixel (x, y) of `canvas`.
+fn put(canvas: &mut Canvas, x: usize, y: usize, c: [u8; 4]) {
+    canvas.put(x as i64, y as i64, c);
+}
+
+/// `blend` of the canvas at pixel (x, y).
+fn blend(canvas: &mut Canvas, x: usize, y: usize, c: [u8; 3], a: f64) {
+    canvas.blend(x as i64, y as i64, c, a);
+}
+
+/// A group name in the 5×7 font, 3 px per dot.
+fn title(canvas: &mut Canvas, name: GroupName, x: usize, y: usize) {
+    canvas.text(x as i64, y as i64, name.as_str(), &FONT_5X7, 3, [20, 20, 40, 255]);
 }
 
 fn tile_of(name: GroupName, size: u32) -> Tile {
@@ -93,11 +55,12 @@ fn tile_of(name: GroupName, size: u32) -> Tile {
 fn motifs(out: &Path) {
     let (cell, label, cols) = (240usize, 30usize, 6usize);
     let rows = GroupName::ALL.len().div_ceil(cols);
-    let mut canvas = Canvas::new(cols * cell, rows * (cell + label), [255, 255, 255, 255]);
+    let mut canvas =
+        Canvas::new((cols * cell) as u32, (rows * (cell + label)) as u32, [255, 255, 255, 255]);
     for (k, &name) in GroupName::ALL.iter().enumerate() {
         let tile = tile_of(name, 384);
         let (cx, cy) = ((k % cols) * cell, (k / cols) * (cell + label));
-        canvas.text(name.as_str(), cx + 10, cy + 4, 3, [20, 20, 40]);
+        title(&mut canvas, name, cx + 10, cy + 4);
         let span = 2.0; // pattern units across a cell
         let step = span / cell as f64;
         let d = Vec2::new(step, 0.0);
@@ -105,11 +68,11 @@ fn motifs(out: &Path) {
             for i in 0..cell {
                 let p = Point::new((i as f64 + 0.5) * step, (cell - j) as f64 * step - 0.5 * step);
                 let c = tile.sample(p, d, d.turn_90());
-                canvas.px[(cy + label + j) * canvas.w + cx + i] = c;
+                put(&mut canvas, cx + i, cy + label + j, c);
             }
         }
     }
-    canvas.save(&out.join("motifs.png"));
+    save(&canvas, &out.join("motifs.png"));
 }
 
 /// Distance from p to segment ab.
@@ -130,14 +93,14 @@ fn convention(out: &Path) {
         })
         .collect();
     let h = heights.iter().copied().max().unwrap_or(400);
-    let mut canvas = Canvas::new(pw * panels.len() + 20, h, [255, 255, 255, 255]);
+    let mut canvas = Canvas::new((pw * panels.len() + 20) as u32, h as u32, [255, 255, 255, 255]);
     for (k, &name) in panels.iter().enumerate() {
         let group = Group::new(name);
         let tile = tile_of(name, 256);
         let repeat = tile.repeat;
         let scale = pw as f64 / (1.0 + 2.0 * margin); // px per pattern unit
         let x0 = k * (pw + 20);
-        canvas.text(name.as_str(), x0 + 8, 6, 3, [20, 20, 40]);
+        title(&mut canvas, name, x0 + 8, 6);
         let top = 34usize;
         let ph = ((repeat.y + 2.0 * margin) * scale) as usize;
         let unit = 1.0 / scale;
@@ -158,7 +121,7 @@ fn convention(out: &Path) {
                     }
                 }
                 let (x, y) = (x0 + i, top + j);
-                canvas.px[y * canvas.w + x] = c;
+                put(&mut canvas, x, y, c);
                 // Tile rectangle outline.
                 let corners = [
                     o,
@@ -169,26 +132,26 @@ fn convention(out: &Path) {
                 let rect = (0..4)
                     .map(|q| seg_dist(p, corners[q], corners[(q + 1) % 4]))
                     .fold(f64::MAX, f64::min);
-                canvas.blend(x, y, [0, 0, 0], 1.5 - rect / unit);
+                blend(&mut canvas, x, y, [0, 0, 0], 1.5 - rect / unit);
                 // Lattice vectors e1, e2 from the origin.
                 for e in [e1, e2] {
                     let dd = seg_dist(p, o, o + e);
-                    canvas.blend(x, y, [255, 255, 255], 3.0 - dd / unit);
-                    canvas.blend(x, y, [200, 20, 40], 2.0 - dd / unit);
+                    blend(&mut canvas, x, y, [255, 255, 255], 3.0 - dd / unit);
+                    blend(&mut canvas, x, y, [200, 20, 40], 2.0 - dd / unit);
                 }
                 // Lattice points (white-ringed dark dots) and the origin (a big red ring).
                 let jj = (p.y / e2.y).round();
                 let ii = (p.x - jj * e2.x).round();
                 let lp = Point::new(ii + jj * e2.x, jj * e2.y);
                 let dlp = (p - lp).hypot() / unit;
-                canvas.blend(x, y, [255, 255, 255], 7.0 - dlp);
-                canvas.blend(x, y, [20, 20, 60], 5.0 - dlp);
+                blend(&mut canvas, x, y, [255, 255, 255], 7.0 - dlp);
+                blend(&mut canvas, x, y, [20, 20, 60], 5.0 - dlp);
                 let dor = ((p - o).hypot() / unit - 10.0).abs();
-                canvas.blend(x, y, [200, 20, 40], 2.5 - dor);
+                blend(&mut canvas, x, y, [200, 20, 40], 2.5 - dor);
             }
         }
     }
-    canvas.save(&out.join("tile-convention.png"));
+    save(&canvas, &out.join("tile-convention.png"));
 }
 
 fn main() {

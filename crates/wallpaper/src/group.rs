@@ -164,7 +164,7 @@ impl Group {
             _ => None,
         };
         if let Some((angle, (fi, fj))) = refl {
-            let m = Isometry { translation: lat.vector(fi, fj), ..Isometry::reflection(angle) };
+            let m = Isometry::reflection(angle).with_translation(lat.vector(fi, fj));
             let rots: Vec<Isometry> = cosets.clone();
             cosets.extend(rots.iter().map(|r| m.then_after(r)));
         }
@@ -179,7 +179,7 @@ impl Group {
 
     /// The point group: the linear parts of the elements (translations zero).
     pub fn point_group(&self) -> Vec<Isometry> {
-        self.cosets.iter().map(|g| Isometry { translation: Vec2::ZERO, ..*g }).collect()
+        self.cosets.iter().map(|g| g.with_translation(Vec2::ZERO)).collect()
     }
 
     /// The orientation-preserving subgroup (p4g → p4, pmg → p2, cm → p1 on the centred lattice).
@@ -251,7 +251,7 @@ impl Group {
             let q = g.apply(b);
             let (l, dist) = self.lat.closest(a - q);
             if dist < best.1 {
-                best = (Isometry { translation: g.translation + l, ..*g }, dist);
+                best = (g.with_translation(g.translation() + l), dist);
             }
         }
         best
@@ -263,7 +263,7 @@ impl Group {
         for g in &self.cosets {
             let q = g.apply(p);
             self.lat.for_each_in_disc(p - q, radius, |l| {
-                out.push(Isometry { translation: g.translation + l, ..*g });
+                out.push(g.with_translation(g.translation() + l));
             });
         }
         out
@@ -333,7 +333,8 @@ impl Group {
     /// True when `iso` is an element of the group (within 1e-9 pattern units).
     pub fn is_symmetry(&self, iso: &Isometry) -> bool {
         self.cosets.iter().any(|g| {
-            g.same_linear(iso, 1e-9) && self.lat.closest(iso.translation - g.translation).1 < 1e-9
+            g.same_linear(iso, 1e-9)
+                && self.lat.closest(iso.translation() - g.translation()).1 < 1e-9
         })
     }
 

@@ -26,7 +26,7 @@ pub use check::{
 };
 pub use color::{linear_to_srgb, srgb_to_linear};
 pub use group::{Generator, Group, GroupError, LatticeParams};
-pub use isometry::Isometry;
+pub use isometry::{Isometry, ORTHOGONAL_TOL};
 pub use name::{GroupName, LatticeKind};
 pub use tile::{
     DEFAULT_SEED, DEFAULT_SIZE_PX, MAX_SIDE_PX, NAMED_MOTIFS, Tile, TileError, encode_png,

@@ -3,7 +3,7 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use unseam_geom::{Point, Vec2};
+use unseam_geom::{Affine, AffineColumns, Point, Vec2};
 use unseam_wallpaper::{Group, GroupName, Isometry, LatticeParams};
 
 fn groups() -> Vec<Group> {
@@ -29,7 +29,7 @@ fn random_point(rng: &mut ChaCha8Rng, r: f64) -> Point {
 fn random_element(g: &Group, rng: &mut ChaCha8Rng) -> Isometry {
     let c = g.cosets()[rng.random_range(0..g.cosets().len())];
     let (i, j) = (rng.random_range(-4..=4) as f64, rng.random_range(-4..=4) as f64);
-    Isometry { translation: c.translation + g.lattice[0] * i + g.lattice[1] * j, ..c }
+    c.with_translation(c.translation() + g.lattice[0] * i + g.lattice[1] * j)
 }
 
 #[test]
@@ -61,8 +61,8 @@ fn nearest_element_is_exact_against_brute_force() {
             for c in g.cosets() {
                 for i in -30..=30 {
                     for j in -30..=30 {
-                        let t = c.translation + g.lattice[0] * i as f64 + g.lattice[1] * j as f64;
-                        let img = Isometry { translation: t, ..*c }.apply(b);
+                        let t = c.translation() + g.lattice[0] * i as f64 + g.lattice[1] * j as f64;
+                        let img = c.with_translation(t).apply(b);
                         brute = brute.min((a - img).hypot());
                     }
                 }
@@ -128,7 +128,7 @@ fn generators_are_symmetries_and_elements_near_is_complete() {
             if (e.apply(p) - p).hypot() <= 1.4 {
                 assert!(
                     near.iter().any(|n| n.same_linear(&e, 1e-9)
-                        && (n.translation - e.translation).hypot() < 1e-9),
+                        && (n.translation() - e.translation()).hypot() < 1e-9),
                     "{}: element missing from elements_near",
                     g.name
                 );
@@ -145,19 +145,18 @@ fn conventions_of_the_thesis_hold() {
     // Eq. 5.1: quarter-turns about the origin plus integer translations are in p4, p4m, p4g.
     for name in [GroupName::P4, GroupName::P4m, GroupName::P4g] {
         let g = Group::new(name);
-        let q = Isometry {
-            translation: Vec2::new(3.0, -2.0),
-            ..Isometry::rotation(std::f64::consts::FRAC_PI_2)
-        };
+        let q =
+            Isometry::rotation(std::f64::consts::FRAC_PI_2).with_translation(Vec2::new(3.0, -2.0));
         assert!(g.is_symmetry(&q));
     }
     // p4g: the diagonal mirror x + y = ½ is an element, the mirror x = 0 is not.
     let p4g = Group::new(GroupName::P4g);
-    let diag = Isometry {
-        col_x: Vec2::new(0.0, -1.0),
-        col_y: Vec2::new(-1.0, 0.0),
-        translation: Vec2::new(0.5, 0.5),
-    };
+    let diag = Isometry::from_affine(Affine::from_columns(
+        Vec2::new(0.0, -1.0),
+        Vec2::new(-1.0, 0.0),
+        Vec2::new(0.5, 0.5),
+    ))
+    .expect("a mirror is an isometry");
     assert!(p4g.is_symmetry(&diag));
     assert!(!p4g.is_symmetry(&Isometry::reflection(std::f64::consts::FRAC_PI_2)));
     // Hexagonal: the sixfold rotation about the origin, and the rotation about the triangle
@@ -165,7 +164,7 @@ fn conventions_of_the_thesis_hold() {
     let p3 = Group::new(GroupName::P3);
     let r = Isometry::rotation(2.0 * std::f64::consts::PI / 3.0);
     let c = Point::new(0.5, 3f64.sqrt() / 6.0);
-    let about_c = Isometry { translation: c.to_vec2() - r.apply_linear(c.to_vec2()), ..r };
+    let about_c = r.with_translation(c.to_vec2() - r.apply_linear(c.to_vec2()));
     assert!(p3.is_symmetry(&about_c));
     assert!(
         Group::with_lattice(GroupName::P4, LatticeParams::Rectangular { height: 2.0 }).is_err()

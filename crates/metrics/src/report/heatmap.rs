@@ -5,6 +5,7 @@
 
 use super::raster::{Canvas, colormap};
 use crate::distortion::{TriangleDistortion, count_flips};
+use unseam_canvas::DIGITS_3X5;
 use unseam_geom::Orientation;
 use unseam_param::PieceParam;
 
@@ -63,7 +64,7 @@ pub fn heat_map(piece: &PieceParam, tris: &[TriangleDistortion]) -> Canvas {
         let x = x0 + (t * (x1 - x0 - 1) as f64).round() as i64;
         canvas.rect(x, y0 + 12, x + 1, y0 + 17, [0, 0, 0, 255]);
         let tx = (x - 6).clamp(0, w as i64 - 30);
-        canvas.text(tx, y0 + 20, label, 3, [0, 0, 0, 255]);
+        canvas.text(tx, y0 + 20, label, &DIGITS_3X5, 3, [0, 0, 0, 255]);
     }
     canvas
 }

@@ -116,7 +116,7 @@ pub fn report_files(
                 let name =
                     format!("{}~{}", garment.segment_name(seam.a), garment.segment_name(seam.b));
                 let canvas = seam_strip_with(garment, seam, a, b, tile, param.tile_mm);
-                Some((name, canvas.png()))
+                Some((name, raster::png(&canvas)))
             })
             .collect();
         for (name, png) in rendered {
@@ -130,7 +130,7 @@ pub fn report_files(
             .filter_map(|(p, side)| {
                 let (pp, _) = side.as_ref()?;
                 let tris = triangle_distortion(pp, param.tile_mm);
-                Some((p.name.clone(), heat_map(pp, &tris).png()))
+                Some((p.name.clone(), raster::png(&heat_map(pp, &tris))))
             })
             .collect();
         for (name, png) in rendered {
