@@ -22,8 +22,9 @@
 //! candidate edge visiting only the pixels of the row within its reach; both give the same
 //! nearest edge (same candidates, same arithmetic, same tie rule).
 
-use crate::uv_map::{RasterTriangle, UvMap};
+use crate::uv_map::RasterTriangle;
 use kurbo::{Point, Vec2};
+use unseam_geom::{Affine, AffineColumns};
 use unseam_param::{PieceFrame, PieceParam, Side};
 
 const NONE: u32 = u32::MAX;
@@ -46,7 +47,7 @@ pub struct AllowanceEdge {
     /// Outward unit normal, pixel coordinates (zero for an edge of zero length in pixels).
     pub normal: Vec2,
     /// The conformal extension of the boundary values outward (see [`edge_map`]).
-    pub map: UvMap,
+    pub map: Affine,
 }
 
 /// The map used outside edge a→b: along the edge it interpolates the edge's two pattern points
@@ -54,7 +55,7 @@ pub struct AllowanceEdge {
 /// along-edge derivative turned by 90° (conformal), with the orientation `sign` of the
 /// triangle's map. Taking the triangle's own derivative across the edge instead would be exact
 /// for a well-shaped triangle but turns a sliver's steep gradient into a smeared band.
-pub fn edge_map(a: Point, b: Point, ua: Point, ub: Point, outward: Vec2, sign: f64) -> UvMap {
+pub fn edge_map(a: Point, b: Point, ua: Point, ub: Point, outward: Vec2, sign: f64) -> Affine {
     let d = b - a;
     let len = d.hypot();
     let t = d / len;
@@ -64,7 +65,7 @@ pub fn edge_map(a: Point, b: Point, ua: Point, ub: Point, outward: Vec2, sign: f
     let ln = Vec2::new(-lt.y, lt.x) * (sign * h);
     let dx = lt * t.x + ln * outward.x;
     let dy = lt * t.y + ln * outward.y;
-    UvMap { origin: ua - dx * a.x - dy * a.y, dx, dy }
+    Affine::from_columns(dx, dy, (ua - dx * a.x - dy * a.y).to_vec2())
 }
 
 /// Result of a nearest-boundary query.
@@ -165,7 +166,7 @@ fn allowance_edge(piece: &PieceParam, px: &[Point], side: Side, sign: f64) -> Al
     let (normal, map) = if len == 0.0 {
         // Two vertices a rounding apart in pixels: no direction. A zero normal and a constant map
         // (the edge is never nearest: its distance is NaN; a neighbour's corner keeps its own map).
-        (Vec2::ZERO, UvMap { origin: ua, dx: Vec2::ZERO, dy: Vec2::ZERO })
+        (Vec2::ZERO, Affine::from_columns(Vec2::ZERO, Vec2::ZERO, ua.to_vec2()))
     } else {
         // Outward = away from the opposite corner.
         let mut n = Vec2::new(d.y, -d.x) / len;
@@ -190,7 +191,7 @@ impl BoundaryEdges {
     ) -> BoundaryEdges {
         let topo = piece.topology();
         // Orientation of the piece's map (pattern area over pixel area), for degenerate triangles.
-        let piece_sign = triangles.iter().map(|t| t.map.dx.cross(t.map.dy)).sum::<f64>().signum();
+        let piece_sign = triangles.iter().map(|t| t.map.determinant()).sum::<f64>().signum();
         let link = |e: Option<usize>| e.map_or(NONE, |n| n as u32);
         let edges: Vec<AllowanceEdge> = topo
             .boundary()
@@ -200,7 +201,7 @@ impl BoundaryEdges {
                 let triangle = tri_of_mesh[side.triangle as usize];
                 let sign = triangles
                     .get(triangle as usize)
-                    .map_or(piece_sign, |tr| tr.map.dx.cross(tr.map.dy).signum());
+                    .map_or(piece_sign, |tr| tr.map.determinant().signum());
                 AllowanceEdge {
                     triangle,
                     next: link(topo.next(e)),
@@ -254,7 +255,7 @@ impl BoundaryEdges {
     }
 
     /// The extended map at `p` whose nearest boundary point is `n`.
-    pub fn extension(&self, p: Point, n: Nearest) -> UvMap {
+    pub fn extension(&self, p: Point, n: Nearest) -> Affine {
         let e = &self.edges[n.edge as usize];
         let map_of = |k: u32| self.edges.get(k as usize).map(|e| e.map);
         let own = e.map;
@@ -277,7 +278,7 @@ impl BoundaryEdges {
             return own;
         }
         let w = (n_in.cross(d).atan2(n_in.dot(d)) / total).clamp(0.0, 1.0);
-        let (u_in, u_out) = (m_in.at(v), m_out.at(v));
+        let (u_in, u_out) = (m_in.apply_translation_first(v), m_out.apply_translation_first(v));
         let scale = 1.0 + u_in.to_vec2().hypot();
         if (u_in - u_out).hypot() > 1e-6 * scale {
             return if w < 0.5 { m_in } else { m_out };

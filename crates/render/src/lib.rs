@@ -13,9 +13,7 @@
 
 mod allowance;
 mod allowance_rows;
-mod canvas;
 mod error;
-mod font;
 mod glb;
 mod layout;
 mod marks;
@@ -31,9 +29,8 @@ mod rasterize;
 mod uv_map;
 
 pub use allowance::{AllowanceEdge, BoundaryEdges, Nearest};
-pub use canvas::Canvas;
 pub use error::RenderError;
-pub use glb::{GlbPiece, garment_glb, glb_container};
+pub use glb::{Attributes, GlbPiece, GlbWriter, garment_glb};
 pub use layout::{Layout, Placed, pack};
 pub use marks::{CUT_WIDTH_MM, Marks, PieceMarks, STITCH_WIDTH_MM};
 pub use mesh_figure::seam_label;
@@ -45,4 +42,5 @@ pub use png_out::{PngRows, encode_png, pixels_per_metre};
 pub use prepared::{MAX_SIDE_PX, PreparedPiece, RasterOptions, prepare_piece};
 pub use print::{PdfImage, PrintedPiece, render_print};
 pub use rasterize::{RasterStats, coverage_counts, rasterize_piece, rasterize_to_rgba};
-pub use uv_map::{RasterTriangle, UvMap};
+pub use unseam_canvas::Canvas;
+pub use uv_map::{RasterTriangle, triangle_map};

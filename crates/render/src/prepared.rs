@@ -2,7 +2,7 @@
 //! pixel → pattern point, binned into row bands; its boundary edges for the seam allowance.
 //!
 //! Within a triangle, barycentric interpolation of the corner pattern points *is* an affine map
-//! u(x) = o + x·∂u/∂x + y·∂u/∂y; precomputing it once per triangle makes a pixel cost two
+//! u(x) = o + x·∂u/∂x + y·∂u/∂y (an [`Affine`](unseam_geom::Affine), summed in that order); precomputing it once per triangle makes a pixel cost two
 //! multiply-adds, and its two columns are exactly the sampler's footprint (pattern step of one
 //! pixel to the right and one pixel down).
 //!
@@ -13,7 +13,7 @@
 
 use crate::allowance::BoundaryEdges;
 use crate::error::RenderError;
-use crate::uv_map::{RasterTriangle, UvMap};
+use crate::uv_map::{RasterTriangle, triangle_map};
 use kurbo::Point;
 use unseam_param::{PieceFrame, PieceParam};
 
@@ -136,7 +136,7 @@ fn raster_triangles(piece: &PieceParam, px: &[Point]) -> (Vec<RasterTriangle>, V
             c.swap(1, 2);
             uv.swap(1, 2);
         }
-        if let Some(map) = UvMap::from_triangle(c, uv) {
+        if let Some(map) = triangle_map(c, uv) {
             tri_of_mesh[t] = triangles.len() as u32;
             triangles.push(RasterTriangle { corners: c, map });
         }
