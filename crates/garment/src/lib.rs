@@ -32,7 +32,7 @@ pub use garmentcode::{ARC_TOLERANCE_MM, CircleArc, EdgeShape, import_garmentcode
 pub use load::{Format, Loaded, detect_format, load_garment, load_text};
 pub use names::is_valid_name;
 pub use native::{CLOSE_SNAP_MM, FORMAT_VERSION, mm_per_unit, read_native, write_native};
-pub use orient::{orient, reverse_loop};
+pub use orient::{orient, remap_reversed, reverse_loop};
 pub use piece::{Piece, Placement};
 pub use seam::{Seam, SegmentRef};
 pub use segment::{ARCLEN_ACCURACY_MM, Curve, Segment};
