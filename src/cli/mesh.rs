@@ -6,6 +6,7 @@
 //! time is printed, not stored, so the same input always writes the same files.
 
 use crate::atomic::write_atomic;
+use crate::pipeline::budget;
 use anyhow::{Context, Result};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -31,6 +32,9 @@ pub struct Args {
     /// Longest side of mesh.png (pixels).
     #[arg(long, default_value_t = 2400)]
     pub png_px: u32,
+    /// Resource budget, MB: a mesh whose estimate is larger is refused before any work.
+    #[arg(long, default_value_t = crate::pipeline::budget::DEFAULT_MAX_MEMORY_MB)]
+    pub max_memory_mb: f64,
     /// Output folder (created if missing).
     #[arg(short = 'o', long = "out")]
     pub out: PathBuf,
@@ -66,6 +70,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
         min_angle_deg: args.min_angle_deg,
         ..MeshOptions::default()
     };
+    opts.validate().with_context(|| format!("{}: cannot mesh", args.garment.display()))?;
+    if !(args.max_memory_mb.is_finite() && args.max_memory_mb > 0.0) {
+        anyhow::bail!("--max-memory-mb must be a positive number, got {}", args.max_memory_mb);
+    }
+    let est = budget::mesh_estimate(g, &opts, args.max_memory_mb * 1e6);
+    budget::check(&est, args.max_memory_mb, "the mesh", "--max-memory-mb")?;
     let start = Instant::now();
     let mesh = mesh_garment(g, &opts)
         .with_context(|| format!("{}: cannot mesh", args.garment.display()))?;

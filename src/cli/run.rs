@@ -51,6 +51,10 @@ pub struct Args {
     /// No progress bars.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Resource budget, MB: a run whose estimate (samples, triangles, pixels) is larger is
+    /// refused before any work [default: 2048].
+    #[arg(long, allow_negative_numbers = true)]
+    pub max_memory_mb: Option<f64>,
     /// Then sew the pieces in 3D (as `unseam drape OUTDIR`, default settings).
     #[arg(long)]
     pub drape: bool,
@@ -108,6 +112,9 @@ fn job_from(a: &Args) -> Result<Job> {
         job.seams = m.clone();
     }
     job.force_symmetry |= a.force_symmetry;
+    if let Some(v) = a.max_memory_mb {
+        job.max_memory_mb = v;
+    }
     Ok(job)
 }
 

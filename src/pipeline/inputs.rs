@@ -59,6 +59,22 @@ pub fn group_and_tile(job: &Job) -> Result<(Group, Tile, Vec<String>)> {
     Ok((group, tile, warnings))
 }
 
+/// A small text file (a job file), refused before reading when it is not a regular file (a FIFO
+/// would block forever, a device never ends) or larger than `max_bytes`.
+pub fn read_small_file(path: &Path, max_bytes: u64) -> Result<String> {
+    use std::io::Read as _;
+    let meta = std::fs::metadata(path)?;
+    if !meta.is_file() {
+        bail!("{} is not a regular file (a folder, a pipe or a device)", path.display());
+    }
+    if meta.len() > max_bytes {
+        bail!("{} is {} bytes, more than the {max_bytes} allowed", path.display(), meta.len());
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)?.take(max_bytes).read_to_string(&mut text)?;
+    Ok(text)
+}
+
 /// Files the run reads, to make sure no output overwrites one of them.
 pub fn input_paths(job: &Job, job_file: Option<&Path>) -> Vec<PathBuf> {
     let mut v = Vec::new();

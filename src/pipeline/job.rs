@@ -19,6 +19,8 @@ pub const DEFAULT_FABRIC_WIDTH_MM: f64 = 1067.0;
 pub const DEFAULT_TILE_MM: f64 = 60.0;
 /// The embedded example garment.
 pub const BUILTIN_TSHIRT: &str = "builtin:tshirt";
+/// Largest job file read, bytes.
+pub const MAX_JOB_FILE_BYTES: u64 = 1 << 20;
 
 fn default_dpi() -> f64 {
     DEFAULT_DPI
@@ -75,6 +77,18 @@ pub struct Job {
     /// thesis 5.5.2) or `fixed` (seam vertices pinned, the thesis's comparison variant).
     #[serde(default = "default_seams")]
     pub seams: String,
+    /// Resource budget of the run, MB ([`budget`](super::budget)); written to a job file only
+    /// when it is not the default.
+    #[serde(default = "default_max_memory_mb", skip_serializing_if = "is_default_max_memory_mb")]
+    pub max_memory_mb: f64,
+}
+
+fn default_max_memory_mb() -> f64 {
+    super::budget::DEFAULT_MAX_MEMORY_MB
+}
+
+fn is_default_max_memory_mb(v: &f64) -> bool {
+    *v == super::budget::DEFAULT_MAX_MEMORY_MB
 }
 
 fn default_seams() -> String {
@@ -97,12 +111,13 @@ impl Job {
             marks: default_marks(),
             force_symmetry: false,
             seams: default_seams(),
+            max_memory_mb: default_max_memory_mb(),
         }
     }
 
     /// Read a job file; relative paths become relative to its folder.
     pub fn read(path: &Path) -> Result<Job> {
-        let text = std::fs::read_to_string(path)
+        let text = super::inputs::read_small_file(path, MAX_JOB_FILE_BYTES)
             .with_context(|| format!("cannot read job file {}", path.display()))?;
         let mut job: Job = toml::from_str(&text)
             .with_context(|| format!("{}: not a valid job file", path.display()))?;
@@ -140,6 +155,7 @@ impl Job {
         positive(self.tile_mm, "--tile-mm")?;
         positive(self.dpi, "--dpi")?;
         positive(self.fabric_width_mm, "--fabric-width-mm")?;
+        positive(self.max_memory_mb, "--max-memory-mb")?;
         if self.dpi > 1200.0 {
             bail!("--dpi {} is above 1200; fabric printers take 150–300", self.dpi);
         }

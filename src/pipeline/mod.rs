@@ -2,6 +2,7 @@
 //! the Parameterization → render (pieces, layout, meshes, preview) + metrics → write every file
 //! atomically into OUTDIR → a short human summary. Each stage is timed into `report.json`.
 
+pub mod budget;
 pub mod inputs;
 pub mod job;
 pub mod method;
@@ -66,6 +67,8 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
             method::METHODS.join(", ")
         );
     };
+    let est = budget::estimate(&loaded.garment, &method_name, job, &tile, job.max_memory_mb * 1e6);
+    budget::check(&est, job.max_memory_mb, "the run", "--max-memory-mb")?;
     let s = stages.start("method", 0);
     let (param, method_warnings) =
         method::parameterize(&method_name, &loaded.garment, &group, job.tile_mm, &job.seams)?;

@@ -113,6 +113,14 @@ const BAD: &[(&str, &str)] = &[
         r#": piece 'front': two segments have the id 'side'; ids must be unique within a piece"#,
     ),
     (
+        "bad_placement.unseam.json",
+        r#": piece 'front': placement translation_mm[1] is 1.000e300; it must be a finite number within ±1.000e8 mm"#,
+    ),
+    (
+        "duplicate_piece.unseam.json",
+        r#": two pieces are named 'front'; piece names must be unique"#,
+    ),
+    (
         "gc_arc_radius.json",
         r#": piece 'square', segment 'e0': the circle arc's radius 100 mm cannot span its chord of 400 mm; the radius must be at least half the chord"#,
     ),
@@ -133,6 +141,10 @@ const BAD: &[(&str, &str)] = &[
         r#": "units_in_meter": 0 is not a positive number of file units per metre; GarmentCode writes 100 (centimetres)"#,
     ),
     (
+        "gc_units_tiny.json",
+        r#": piece 'square', segment 'e0': a point lies at (4.000e13, 0) mm, more than 100000 mm from the origin; check `units` (garments are drawn in mm, cm or in, within a few metres of the origin)"#,
+    ),
+    (
         "gc_unknown_edge.json",
         r#": stitches[0]: piece 'square' has no segment 'e7'; its segments are 'e0', 'e1', 'e2', 'e3'"#,
     ),
@@ -144,17 +156,28 @@ const BAD: &[(&str, &str)] = &[
         "half_cubic.unseam.json",
         r#": piece 'front', segment 'side': the segment has only one of "c1" and "c2"; give both (a cubic Bézier) or neither (a straight line)"#,
     ),
-    ("missing_to.unseam.json", r#":5:34: missing field `to`"#),
+    (
+        "huge_coordinates.unseam.json",
+        r#": piece 'front', segment 'hem': a point lies at (1.000e15, 0) mm, more than 100000 mm from the origin; check `units` (garments are drawn in mm, cm or in, within a few metres of the origin)"#,
+    ),
+    ("missing_to.unseam.json", r#":5:34: pieces[0].segments[1]: missing field `to`"#),
     ("no_pieces.unseam.json", r#": the garment has no pieces; add at least one piece"#),
     (
         "non_finite.unseam.json",
-        r#": piece 'front', segment 'hem': a coordinate is not a finite number after conversion to mm; use coordinates below 1e300"#,
+        r#": piece 'front', segment 'hem': a coordinate is not a finite number after conversion to mm; coordinates are millimetres (check `units`)"#,
     ),
     (
         "not_a_garment.json",
         r#": not a garment file: expected a native file (a top-level "unseam" key) or a GarmentCode specification (a "pattern" object with "panels")"#,
     ),
-    ("not_json.unseam.json", r#":5:21: expected `,` or `]`"#),
+    (
+        "not_json.unseam.json",
+        r#":5:21: not valid JSON: expected `,` or `]`; check the brackets, commas and quotes there"#,
+    ),
+    (
+        "nan.unseam.json",
+        r#":4:79: not valid JSON: expected value; numbers are written like 12.5 or -3e2; NaN, Infinity and unquoted words are not JSON"#,
+    ),
     (
         "open_loop.unseam.json",
         r#": piece 'front', segment 'rest': the loop is open — the last segment ends at (0, 10) but the piece starts at (0, 0) (gap 10 mm); make the last segment's "to" equal the piece's "start""#,
@@ -172,6 +195,18 @@ const BAD: &[(&str, &str)] = &[
         r#": piece 'front': the boundary crosses itself — segments 'diagonal' and 'back' meet near (200, 200); a piece must be one simple closed loop"#,
     ),
     (
+        "string_number.unseam.json",
+        r#":4:83: pieces[0].segments[1].to[1]: invalid type: string "400", expected f64"#,
+    ),
+    (
+        "tiny_coordinates.unseam.json",
+        r#": piece 'front' is 5.000e-10 mm across; a piece must be between 1 mm and 10000 mm across — check `units` (the file's coordinates are read as "mm" (1 mm each))"#,
+    ),
+    (
+        "truncated.unseam.json",
+        r#":5:0: not valid JSON: EOF while parsing a value; the file ends in the middle (is it truncated?); check it was written completely"#,
+    ),
+    (
         "unknown_piece.unseam.json",
         r#": seams[0]: there is no piece 'sleeve'; the pieces are 'front', 'back'"#,
     ),
@@ -183,6 +218,10 @@ const BAD: &[(&str, &str)] = &[
     (
         "version_2.unseam.json",
         r#": "unseam": 2 is not a format version this build reads; it reads version 1"#,
+    ),
+    (
+        "wrong_units.unseam.json",
+        r#": piece 'front' is 17780 mm across; a piece must be between 1 mm and 10000 mm across — check `units` (the file's coordinates are read as "in" (25.4 mm each))"#,
     ),
     (
         "zero_length.unseam.json",

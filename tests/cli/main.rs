@@ -3,6 +3,7 @@
 mod drape;
 mod garment;
 mod golden;
+mod hostile;
 mod mesh;
 mod metrics;
 mod run;

@@ -9,19 +9,41 @@
 use kurbo::Point;
 use std::fmt;
 
-/// A length in mm, printed with at most 3 decimals and no trailing zeros (`10`, `0.5`, `12.346`).
+/// A length in mm, printed with at most 3 decimals and no trailing zeros (`10`, `0.5`, `12.346`);
+/// lengths of a million mm or more in scientific notation (`2.540e7`), so a message never holds
+/// 300 digits, and a non-finite value as `(not a finite number)`, never `inf` or `NaN`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mm(pub f64);
 
 impl fmt::Display for Mm {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if !self.0.is_finite() {
-            return write!(f, "{}", self.0);
+            return write!(f, "(not a finite number)");
+        }
+        if self.0.abs() >= 1e6 {
+            return write!(f, "{:.3e}", self.0);
         }
         let s = format!("{:.3}", self.0);
         let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.') } else { &s };
         // "-0" reads oddly in a message.
         if s == "-0" { write!(f, "0") } else { write!(f, "{s}") }
+    }
+}
+
+/// Any number for a message: the shortest form below a million, scientific notation above,
+/// `(not a finite number)` for NaN and infinities.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if !self.0.is_finite() {
+            write!(f, "(not a finite number)")
+        } else if self.0 != 0.0 && !(1e-4..1e6).contains(&self.0.abs()) {
+            write!(f, "{:.3e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
     }
 }
 
@@ -155,7 +177,7 @@ pub enum GarmentError {
         /// Source name.
         file: String,
         /// The value found.
-        value: f64,
+        value: Num,
     },
     /// The garment has no pieces.
     #[error("{file}: the garment has no pieces; add at least one piece")]
@@ -218,7 +240,7 @@ pub enum GarmentError {
     /// A coordinate is NaN or infinite (after conversion to mm).
     #[error(
         "{file}: piece '{piece}', segment '{segment}': a coordinate is not a finite number after \
-         conversion to mm; use coordinates below 1e300"
+         conversion to mm; coordinates are millimetres (check `units`)"
     )]
     NonFinite {
         /// Source name.
@@ -227,6 +249,103 @@ pub enum GarmentError {
         piece: String,
         /// Segment.
         segment: String,
+    },
+    /// A point (end or control point) farther from the origin than
+    /// [`MAX_COORDINATE_MM`](crate::MAX_COORDINATE_MM).
+    #[error(
+        "{file}: piece '{piece}', segment '{segment}': a point lies at {at} mm, more than {limit} \
+         mm from the origin; check `units` (garments are drawn in mm, cm or in, within a few \
+         metres of the origin)"
+    )]
+    CoordinateOutOfRange {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// Segment.
+        segment: String,
+        /// The point (mm).
+        at: At,
+        /// The limit (mm).
+        limit: Mm,
+    },
+    /// A piece larger or smaller than a piece of fabric can be.
+    #[error(
+        "{file}: piece '{piece}' is {size} mm across; a piece must be between {min} mm and {max} \
+         mm across — check `units` (the file's coordinates are read as {units})"
+    )]
+    PieceSize {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// The larger side of its bounding box (mm).
+        size: Num,
+        /// [`MIN_PIECE_SIZE_MM`](crate::MIN_PIECE_SIZE_MM).
+        min: Mm,
+        /// [`MAX_PIECE_SIZE_MM`](crate::MAX_PIECE_SIZE_MM).
+        max: Mm,
+        /// What the coordinates were read as (`"in" (25.4 mm)`), from the loader.
+        units: String,
+    },
+    /// A segment shorter than [`MIN_SEGMENT_MM`](crate::MIN_SEGMENT_MM).
+    #[error(
+        "{file}: piece '{piece}', segment '{segment}': the segment is only {length} mm long (at \
+         least {min} mm); remove it or merge it into its neighbour"
+    )]
+    SegmentTooShort {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// Segment.
+        segment: String,
+        /// Its length (mm).
+        length: Mm,
+        /// The limit (mm).
+        min: Mm,
+    },
+    /// More pieces, or more segments in a piece or in the garment, than unseam takes.
+    #[error("{file}: {what} has {count} {items}; at most {limit} are allowed ({hint})")]
+    TooMany {
+        /// Source name.
+        file: String,
+        /// "the garment" or "piece 'front'".
+        what: String,
+        /// How many there are.
+        count: usize,
+        /// "pieces", "segments".
+        items: &'static str,
+        /// The cap.
+        limit: usize,
+        /// What to do.
+        hint: &'static str,
+    },
+    /// A placement number that is not finite or far outside any body.
+    #[error(
+        "{file}: piece '{piece}': placement {field} is {value}; it must be a finite number within \
+         {limit}"
+    )]
+    BadPlacement {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// `translation_mm[1]`, `rotation_deg[0]`.
+        field: String,
+        /// The value.
+        value: Num,
+        /// The allowed magnitude, with its unit.
+        limit: String,
+    },
+    /// The file is not a regular file (a FIFO, a device, a folder) or is larger than
+    /// [`MAX_GARMENT_FILE_BYTES`](crate::MAX_GARMENT_FILE_BYTES); refused before reading.
+    #[error("{file}: {problem}")]
+    NotAGarmentFile {
+        /// Source name.
+        file: String,
+        /// What it is and what to do.
+        problem: String,
     },
     /// A segment of zero length.
     #[error(
@@ -395,12 +514,11 @@ pub enum GarmentError {
 }
 
 impl GarmentError {
-    /// A JSON error from serde_json, with its line and column split out of the message.
-    pub(crate) fn json(file: &str, e: &serde_json::Error) -> Self {
+    /// A JSON error from serde_json on `text`, with its line and column split out of the message
+    /// and the JSON path of the offending value put in ([`json_path`](crate::json_path)).
+    pub(crate) fn json(file: &str, text: &str, e: &serde_json::Error) -> Self {
         let (line, column) = (e.line(), e.column());
-        let full = e.to_string();
-        let suffix = format!(" at line {line} column {column}");
-        let message = full.strip_suffix(&suffix).unwrap_or(&full).to_string();
+        let message = crate::json_path::describe(text, e);
         GarmentError::Json { file: file.to_string(), line, column, message }
     }
 }
@@ -469,5 +587,10 @@ mod tests {
         assert_eq!(Mm(12.34567).to_string(), "12.346");
         assert_eq!(Mm(-0.0001).to_string(), "0");
         assert_eq!(At(Point::new(500.0, 410.0)).to_string(), "(500, 410)");
+        assert_eq!(Mm(2.54e16).to_string(), "2.540e16");
+        assert_eq!(Mm(f64::NAN).to_string(), "(not a finite number)");
+        assert_eq!(Num(f64::INFINITY).to_string(), "(not a finite number)");
+        assert_eq!(Num(1e300).to_string(), "1.000e300");
+        assert_eq!(Num(100.0).to_string(), "100");
     }
 }

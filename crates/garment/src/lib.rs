@@ -16,6 +16,7 @@ mod crossing;
 mod error;
 mod garment;
 mod garmentcode;
+mod json_path;
 mod load;
 mod names;
 mod native;
@@ -26,14 +27,18 @@ mod segment;
 mod validate;
 
 pub use crossing::{Crossing, FLATTEN_TOLERANCE_MM, find_crossing};
-pub use error::{At, GarmentError, Mm, SeamLabel, SeamList, Warning};
+pub use error::{At, GarmentError, Mm, Num, SeamLabel, SeamList, Warning};
 pub use garment::Garment;
 pub use garmentcode::{ARC_TOLERANCE_MM, CircleArc, EdgeShape, import_garmentcode};
-pub use load::{Format, Loaded, detect_format, load_garment, load_text};
+pub use load::{Format, Loaded, MAX_GARMENT_FILE_BYTES, detect_format, load_garment, load_text};
 pub use names::is_valid_name;
 pub use native::{CLOSE_SNAP_MM, FORMAT_VERSION, mm_per_unit, read_native, write_native};
 pub use orient::{orient, remap_reversed, reverse_loop};
 pub use piece::{Piece, Placement};
 pub use seam::{Seam, SegmentRef};
 pub use segment::{ARCLEN_ACCURACY_MM, Curve, Segment};
-pub use validate::{MIN_AREA_MM2, SEAM_MISMATCH_WARN, TINY_SEGMENT_MM, validate, validate_as};
+pub use validate::{
+    MAX_COORDINATE_MM, MAX_PIECE_SIZE_MM, MAX_PIECES, MAX_PLACEMENT_MM, MAX_ROTATION_DEG,
+    MAX_SEGMENTS, MAX_SEGMENTS_PER_PIECE, MIN_AREA_MM2, MIN_PIECE_SIZE_MM, MIN_SEGMENT_MM,
+    SEAM_MISMATCH_WARN, TINY_SEGMENT_MM, validate, validate_as,
+};

@@ -4,7 +4,8 @@
 //! counter-clockwise, then validate.
 
 use crate::error::{GarmentError, Warning};
-use crate::{Garment, import_garmentcode, orient, read_native, validate_as};
+use crate::validate::validate_in;
+use crate::{Garment, import_garmentcode, orient, read_native};
 use std::path::Path;
 
 /// A loaded, oriented and validated garment with the warnings found on the way.
@@ -28,7 +29,7 @@ pub enum Format {
 /// Which format a text is in, by content. JSON syntax errors are reported with line:column.
 pub fn detect_format(text: &str, source_name: &str) -> Result<Format, GarmentError> {
     let value: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| GarmentError::json(source_name, &e))?;
+        serde_json::from_str(text).map_err(|e| GarmentError::json(source_name, text, &e))?;
     let unknown = || GarmentError::UnknownFormat { file: source_name.into() };
     let obj = value.as_object().ok_or_else(unknown)?;
     if obj.contains_key("unseam") {
@@ -44,9 +45,50 @@ pub fn detect_format(text: &str, source_name: &str) -> Result<Format, GarmentErr
 /// Messages start with the path as given.
 pub fn load_garment(path: &Path) -> Result<Loaded, GarmentError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|error| GarmentError::Io { file: file.clone(), error })?;
+    let text = read_garment_file(path, &file)?;
     load_text(&text, &file)
+}
+
+/// Largest garment file read, bytes (a 100 000-segment native file is about 6 MB).
+pub const MAX_GARMENT_FILE_BYTES: u64 = 64 << 20;
+
+/// The file's text, refused before reading when it is not a regular file (a FIFO would block
+/// forever, `/dev/zero` never ends) or larger than [`MAX_GARMENT_FILE_BYTES`]; the read itself
+/// stops at the limit, so a file growing meanwhile cannot get past it.
+fn read_garment_file(path: &Path, file: &str) -> Result<String, GarmentError> {
+    use std::io::Read as _;
+    let io = |error| GarmentError::Io { file: file.to_string(), error };
+    let meta = std::fs::metadata(path).map_err(io)?;
+    let refuse =
+        |problem: String| GarmentError::NotAGarmentFile { file: file.to_string(), problem };
+    if !meta.is_file() {
+        let kind =
+            if meta.is_dir() { "a folder" } else { "not a regular file (a pipe or a device)" };
+        return Err(refuse(format!("this is {kind}; give the path of a garment file")));
+    }
+    if meta.len() > MAX_GARMENT_FILE_BYTES {
+        return Err(refuse(format!(
+            "the file is {} MB, more than the {} MB a garment file may have",
+            meta.len() >> 20,
+            MAX_GARMENT_FILE_BYTES >> 20
+        )));
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_GARMENT_FILE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_GARMENT_FILE_BYTES {
+        return Err(refuse(format!(
+            "the file grew past {} MB while being read",
+            MAX_GARMENT_FILE_BYTES >> 20
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        refuse(format!(
+            "the file is not UTF-8 text (byte {} is not); garment files are JSON",
+            e.utf8_error().valid_up_to()
+        ))
+    })
 }
 
 /// [`load_garment`] on text already in memory; `source_name` names it in messages.
@@ -57,9 +99,14 @@ pub fn load_text(text: &str, source_name: &str) -> Result<Loaded, GarmentError> 
     }
 }
 
-/// Orient every loop counter-clockwise and validate: the last step of every reader.
-pub(crate) fn finish(mut garment: Garment, source_name: &str) -> Result<Loaded, GarmentError> {
+/// Orient every loop counter-clockwise and validate: the last step of every reader. `units`
+/// says what the file's coordinates were read as, for size errors.
+pub(crate) fn finish(
+    mut garment: Garment,
+    source_name: &str,
+    units: &str,
+) -> Result<Loaded, GarmentError> {
     orient(&mut garment);
-    let warnings = validate_as(&garment, source_name)?;
+    let warnings = validate_in(&garment, source_name, units)?;
     Ok(Loaded { garment, warnings })
 }

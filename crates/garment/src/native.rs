@@ -84,12 +84,16 @@ pub fn mm_per_unit(units: &str) -> Option<f64> {
 /// Read a native garment: parse, convert to mm, orient every loop counter-clockwise, validate.
 /// `source_name` starts every message (normally the path).
 pub fn read_native(text: &str, source_name: &str) -> Result<Loaded, GarmentError> {
-    finish(parse_native(text, source_name)?, source_name)
+    let (garment, units) = parse_native(text, source_name)?;
+    finish(garment, source_name, &units)
 }
 
-/// Parse into a garment in mm, as drawn (not yet oriented or validated).
-fn parse_native(text: &str, file: &str) -> Result<Garment, GarmentError> {
-    let json: FileJson = serde_json::from_str(text).map_err(|e| GarmentError::json(file, &e))?;
+/// Parse into a garment in mm, as drawn (not yet oriented or fully validated), and what its
+/// coordinates were read as (for messages). Names and counts are checked before seam references
+/// are resolved, so that a duplicated piece is reported as such, not as a seam problem.
+fn parse_native(text: &str, file: &str) -> Result<(Garment, String), GarmentError> {
+    let json: FileJson =
+        serde_json::from_str(text).map_err(|e| GarmentError::json(file, text, &e))?;
     if json.unseam.as_u64() != Some(FORMAT_VERSION) {
         return Err(GarmentError::UnsupportedVersion {
             file: file.into(),
@@ -129,7 +133,8 @@ fn parse_native(text: &str, file: &str) -> Result<Garment, GarmentError> {
         }
         if let Some(last) = boundary.last_mut() {
             let gap = (prev - start).hypot();
-            if gap > CLOSE_SNAP_MM || gap.is_nan() {
+            // A NaN gap (non-finite coordinates) is left for validation, which names the segment.
+            if gap > CLOSE_SNAP_MM {
                 return Err(GarmentError::UnclosedLoop {
                     file: file.into(),
                     piece: pj.name,
@@ -149,13 +154,15 @@ fn parse_native(text: &str, file: &str) -> Result<Garment, GarmentError> {
         pieces.push(Piece { name: pj.name, boundary, placement });
     }
     let mut garment = Garment { name: json.name, pieces, seams: Vec::new() };
+    crate::validate::check_names(&garment, file)?;
     for (k, sj) in json.seams.iter().enumerate() {
         let label = SeamLabel::seams(k);
         let a = resolve(&garment, &sj.a, file, label)?;
         let b = resolve(&garment, &sj.b, file, label)?;
         garment.seams.push(Seam { a, b, same_direction: sj.same_direction });
     }
-    Ok(garment)
+    let units = format!("{:?} ({scale} mm each)", json.units);
+    Ok((garment, units))
 }
 
 /// The curve with its end point replaced.

@@ -30,5 +30,7 @@ pub use harmonic::{HarmonicSolver, harmonic_map};
 pub use laplacian::cotan_laplacian;
 pub use options::{Interior, MeshOptions};
 pub use quality::SharpCorner;
-pub use sampling::{BoundarySamples, BoundaryVertex, PieceSamples, sample_boundaries};
+pub use sampling::{
+    BoundarySamples, BoundaryVertex, PieceSamples, boundary_edge_total, sample_boundaries,
+};
 pub use triangulate::triangulate_polygon;

@@ -139,6 +139,79 @@ pub(crate) fn grade(g: &Garment, counts: &mut [Vec<usize>]) {
     }
 }
 
+/// The total number of boundary edges [`sample_boundaries`] would make with these options, found
+/// without sampling, or `None` when it is above `max_edges` — including when grading does not
+/// converge: an eased seam (sides in a length ratio of about 1.5⁴ ≈ 5 or more) whose refinement
+/// is carried round a loop of seams back to itself grows every round, without bound.
+///
+/// The work is bounded by `max_edges`: every round that changes a count raises the total by at
+/// least one, and the rounds stop as soon as the total passes `max_edges` (each round costs one
+/// pass over the segments). A budget check calls this before any meshing.
+pub fn boundary_edge_total(g: &Garment, opts: &MeshOptions, max_edges: usize) -> Option<usize> {
+    opts.validate().ok()?;
+    let mut counts = edge_counts_ungraded(g, opts)?;
+    equalise_seams(g, &mut counts);
+    let total = |c: &[Vec<usize>]| c.iter().flatten().fold(0usize, |a, &n| a.saturating_add(n));
+    if total(&counts) > max_edges {
+        return None;
+    }
+    if !opts.grade_joints {
+        return Some(total(&counts));
+    }
+    let lengths: Vec<Vec<f64>> =
+        g.pieces.iter().map(|p| p.boundary.iter().map(|s| s.length()).collect()).collect();
+    loop {
+        let mut changed = false;
+        for (pi, piece_lengths) in lengths.iter().enumerate() {
+            let m = piece_lengths.len();
+            for i in 0..m {
+                let j = (i + 1) % m;
+                let (li, lj) = (piece_lengths[i], piece_lengths[j]);
+                let (ei, ej) = (li / counts[pi][i] as f64, lj / counts[pi][j] as f64);
+                let (k, len, short) = if ei > ej { (i, li, ej) } else { (j, lj, ei) };
+                let need = (len / (MAX_EDGE_RATIO * short)).ceil();
+                let need = if need < max_edges as f64 { need as usize } else { max_edges + 1 };
+                if need > counts[pi][k] {
+                    counts[pi][k] = need;
+                    changed = true;
+                }
+            }
+        }
+        equalise_seams(g, &mut counts);
+        let t = total(&counts);
+        if t > max_edges {
+            return None;
+        }
+        if !changed {
+            return Some(t);
+        }
+    }
+}
+
+/// Each segment's own count at the options' spacing (no seams, no grading); `None` for a segment
+/// without a finite positive length.
+fn edge_counts_ungraded(g: &Garment, opts: &MeshOptions) -> Option<Vec<Vec<usize>>> {
+    let min_edges = opts.min_samples_per_segment.saturating_add(1);
+    g.pieces
+        .iter()
+        .map(|piece| {
+            piece
+                .boundary
+                .iter()
+                .map(|seg| {
+                    let len = seg.length();
+                    let own = (len / opts.spacing_mm).ceil();
+                    (len.is_finite() && len > 0.0)
+                        .then(
+                            || if own < u32::MAX as f64 { own as usize } else { u32::MAX as usize },
+                        )
+                        .map(|n| n.max(min_edges))
+                })
+                .collect()
+        })
+        .collect()
+}
+
 /// Give both sides of every seam the larger of their counts.
 pub(crate) fn equalise_seams(g: &Garment, counts: &mut [Vec<usize>]) {
     for seam in &g.seams {
@@ -234,6 +307,39 @@ mod tests {
                 .collect(),
             placement: None,
         }
+    }
+
+    #[test]
+    fn edge_total_matches_the_sampling_and_stops_on_a_growing_eased_loop() {
+        // A tube of two pieces: one ordinary seam, one eased 1:1 (totals agree with sampling).
+        let (a, b) = (square("a", 100.0), square("b", 100.0));
+        let seam = |pa, sa, pb, sb| Seam {
+            a: SegmentRef { piece: pa, segment: sa },
+            b: SegmentRef { piece: pb, segment: sb },
+            same_direction: false,
+        };
+        let g = Garment {
+            name: "t".into(),
+            pieces: vec![a, b],
+            seams: vec![seam(0, 1, 1, 3), seam(1, 1, 0, 3)],
+        };
+        let opts = MeshOptions::with_spacing(5.0);
+        let samples = match sample_boundaries(&g, &opts) {
+            Ok(s) => s,
+            Err(e) => panic!("{e}"),
+        };
+        let n: usize = samples.pieces.iter().map(|p| p.points.len()).sum();
+        assert_eq!(boundary_edge_total(&g, &opts, 1_000_000), Some(n));
+        assert_eq!(boundary_edge_total(&g, &opts, n - 1), None);
+        // b flattened to 100 × 10 mm: a.right (100 mm) eased 10:1 onto b.left (10 mm), and the
+        // bottoms sewn together, so refinement runs a.right → b.left → b.bottom → a.bottom →
+        // a.right, finer every round.
+        let mut eased = g.clone();
+        for seg in &mut eased.pieces[1].boundary {
+            seg.curve = seg.curve.transformed(kurbo::Affine::scale_non_uniform(1.0, 0.1));
+        }
+        eased.seams = vec![seam(0, 1, 1, 3), seam(0, 0, 1, 0)];
+        assert_eq!(boundary_edge_total(&eased, &opts, 10_000_000), None);
     }
 
     #[test]

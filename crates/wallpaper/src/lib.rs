@@ -12,6 +12,7 @@ mod check;
 mod color;
 mod grid_motif;
 mod group;
+mod image_file;
 mod isometry;
 mod lattice;
 mod level;
@@ -26,6 +27,7 @@ pub use check::{
 };
 pub use color::{linear_to_srgb, srgb_to_linear};
 pub use group::{Generator, Group, GroupError, LatticeParams};
+pub use image_file::{BYTES_PER_TILE_PIXEL, MAX_TILE_FILE_BYTES, MAX_TILE_PIXELS, read_image_file};
 pub use isometry::Isometry;
 pub use name::{GroupName, LatticeKind};
 pub use tile::{

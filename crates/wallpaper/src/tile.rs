@@ -154,14 +154,11 @@ impl Tile {
     }
 
     /// Load a PNG or JPEG as a tile of `group`: the image must have the proportions of the
-    /// group's repeat rectangle within 1 % (or 1 px).
+    /// group's repeat rectangle within 1 % (or 1 px). The file is read within the bounds of
+    /// [`read_image_file`](crate::read_image_file) (regular file, size, pixels, palette).
     pub fn from_image_path(path: &Path, group: &Group) -> Result<Tile, TileError> {
         let shown = path.display().to_string();
-        let read_err = |reason: String| TileError::Read { path: shown.clone(), reason };
-        let reader = image::ImageReader::open(path).map_err(|e| read_err(e.to_string()))?;
-        let reader = reader.with_guessed_format().map_err(|e| read_err(e.to_string()))?;
-        let img = reader.decode().map_err(|e| read_err(e.to_string()))?.to_rgba8();
-        let (width, height) = img.dimensions();
+        let (rgba, width, height) = crate::image_file::read_image_file(path)?;
         let repeat = group_repeat(group)?;
         let ratio = repeat.y / repeat.x;
         let expected = width as f64 * ratio;
@@ -175,7 +172,6 @@ impl Tile {
                 expected: expected.round() as u32,
             });
         }
-        let rgba = img.pixels().map(|p| p.0).collect();
         Tile::from_rgba(rgba, width, height, repeat, Some(group.name), &shown)
     }
 

@@ -53,10 +53,14 @@ struct Stitch {
 /// `_specification` suffix).
 pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, GarmentError> {
     let file = source_name;
-    let json: GcFile = serde_json::from_str(text).map_err(|e| GarmentError::json(file, &e))?;
+    let json: GcFile =
+        serde_json::from_str(text).map_err(|e| GarmentError::json(file, text, &e))?;
     let units_in_meter = json.properties.units_in_meter.unwrap_or(100.0);
     if !(units_in_meter.is_finite() && units_in_meter > 0.0) {
-        return Err(GarmentError::BadUnitsInMeter { file: file.into(), value: units_in_meter });
+        return Err(GarmentError::BadUnitsInMeter {
+            file: file.into(),
+            value: crate::error::Num(units_in_meter),
+        });
     }
     if json.properties.curvature_coords.as_deref() == Some("absolute") {
         return Err(GarmentError::Unsupported {
@@ -68,6 +72,7 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
     }
     let scale = 1000.0 / units_in_meter;
     let names: Vec<&String> = json.pattern.panels.keys().collect();
+    check_counts(&json, file)?;
 
     // Edge geometry in mm, panel-local coordinates as stored.
     let mut shapes: Vec<Vec<EdgeShape>> = Vec::with_capacity(names.len());
@@ -165,7 +170,42 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
     seams.sort_by_key(|s| (s.a, s.b));
 
     let garment = Garment { name: garment_name(file), pieces, seams };
-    finish(garment, file)
+    let units = format!(
+        "\"units_in_meter\": {} ({} mm each)",
+        crate::error::Num(units_in_meter),
+        crate::error::Num(scale)
+    );
+    finish(garment, file, &units)
+}
+
+/// The caps of [`validate`](crate::validate) on panels and edges, before any geometry is built
+/// (an arc may become up to 64 segments, its partner as many).
+fn check_counts(json: &GcFile, file: &str) -> Result<(), GarmentError> {
+    use crate::validate::{MAX_PIECES, MAX_SEGMENTS, MAX_SEGMENTS_PER_PIECE};
+    let too_many = |what: String, count, items, limit| GarmentError::TooMany {
+        file: file.into(),
+        what,
+        count,
+        items,
+        limit,
+        hint: "split the pattern into several garments",
+    };
+    let panels = &json.pattern.panels;
+    if panels.len() > MAX_PIECES {
+        return Err(too_many("the pattern".into(), panels.len(), "panels", MAX_PIECES));
+    }
+    let mut total = 0usize;
+    for (name, panel) in panels {
+        if panel.edges.len() > MAX_SEGMENTS_PER_PIECE {
+            let what = format!("panel '{name}'");
+            return Err(too_many(what, panel.edges.len(), "edges", MAX_SEGMENTS_PER_PIECE));
+        }
+        total += panel.edges.len();
+    }
+    if total > MAX_SEGMENTS {
+        return Err(too_many("the pattern".into(), total, "edges", MAX_SEGMENTS));
+    }
+    Ok(())
 }
 
 /// Mirror a piece x → −x in its own coordinates (seen from the other side of the fabric).
@@ -262,13 +302,16 @@ fn decode_edge(
                 return Err(shape_error());
             };
             let radius = r * scale;
-            CircleArc::from_garmentcode(s, e, radius, large, right).map(EdgeShape::Arc).ok_or_else(|| {
-                bad(format!(
-                    "the circle arc's radius {radius} mm cannot span its chord of {} mm; the radius \
+            CircleArc::from_garmentcode(s, e, radius, large, right).map(EdgeShape::Arc).ok_or_else(
+                || {
+                    bad(format!(
+                        "the circle arc's radius {} mm cannot span its chord of {} mm; the radius \
                      must be at least half the chord",
-                    (e - s).hypot()
-                ))
-            })
+                        crate::Mm(radius),
+                        crate::Mm((e - s).hypot())
+                    ))
+                },
+            )
         }
         _ => Err(shape_error()),
     }

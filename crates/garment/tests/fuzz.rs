@@ -1,0 +1,216 @@
+//! Structured fuzzing of the garment readers (native and GarmentCode) on the stable toolchain: a
+//! seeded mutator over the JSON of every shared garment, example and bad-corpus file. Each
+//! mutation changes one node — a number to an extreme (±1e15, 1e-12, 0, 1e300, −0), a string to
+//! another name, an array element dropped, duplicated or moved, an object field removed — or
+//! cuts the text short. Every execution must return (no panic, within a second), and every garment
+//! accepted must hold the loader's invariants: counter-clockwise pieces of finite, positive area
+//! within the size limits, seams naming distinct segments in range.
+//!
+//! `fuzz_short_pass` runs for [`SHORT_PASS`] in every `cargo test`; the full campaign is
+//! `UNSEAM_FUZZ_EXECS=100000 cargo test --release -p unseam-garment --test fuzz -- --ignored`
+//! (docs/robustness.md).
+
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use serde_json::Value;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+use unseam_garment::{Garment, MAX_PIECE_SIZE_MM, load_text};
+
+const SHORT_PASS: Duration = Duration::from_secs(3);
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The seed corpus: every JSON file of the shared garments, the examples and the bad corpus.
+fn corpus() -> Vec<String> {
+    let mut out = Vec::new();
+    for dir in ["tests/data/garmentcode", "examples", "tests/data/bad"] {
+        let Ok(entries) = std::fs::read_dir(root().join(dir)) else { continue };
+        let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+        paths.sort();
+        for p in paths {
+            if p.extension().is_some_and(|e| e == "json") {
+                if let Ok(t) = std::fs::read_to_string(&p) {
+                    out.push(t);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Every node of a JSON value, by path of indices/keys (depth-first).
+fn node_paths(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
+    out.push(path.clone());
+    match v {
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                path.push(Value::from(i));
+                node_paths(x, path, out);
+                path.pop();
+            }
+        }
+        Value::Object(o) => {
+            for (k, x) in o {
+                path.push(Value::from(k.as_str()));
+                node_paths(x, path, out);
+                path.pop();
+            }
+        }
+        _ => {}
+    }
+}
+
+fn node_mut<'a>(mut v: &'a mut Value, path: &[Value]) -> Option<&'a mut Value> {
+    for step in path {
+        v = match step {
+            Value::Number(n) => v.get_mut(n.as_u64()? as usize)?,
+            Value::String(k) => v.get_mut(k.as_str())?,
+            _ => return None,
+        };
+    }
+    Some(v)
+}
+
+const EXTREMES: [f64; 9] = [1e15, -1e15, 1e-12, 0.0, 1e300, -0.0, 25.4, 1e6, 0.5];
+const NAMES: [&str; 6] = ["front", "back", "e0", "front.hem", "", "in"];
+
+/// One structured mutation of `v` in place.
+fn mutate(v: &mut Value, rng: &mut StdRng) {
+    let mut paths = Vec::new();
+    node_paths(v, &mut Vec::new(), &mut paths);
+    let path = &paths[rng.random_range(0..paths.len())];
+    let Some(node) = node_mut(v, path) else { return };
+    match node {
+        Value::Number(_) => {
+            let x = EXTREMES[rng.random_range(0..EXTREMES.len())];
+            *node = serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number);
+        }
+        Value::String(s) => {
+            *s = NAMES[rng.random_range(0..NAMES.len())].to_string();
+        }
+        Value::Array(a) if !a.is_empty() => {
+            let i = rng.random_range(0..a.len());
+            match rng.random_range(0..4) {
+                0 => {
+                    a.remove(i);
+                }
+                1 => {
+                    let x = a[i].clone();
+                    a.insert(i, x);
+                }
+                2 => {
+                    let j = rng.random_range(0..a.len());
+                    a.swap(i, j);
+                }
+                _ => {
+                    let x = a[i].clone();
+                    for _ in 0..rng.random_range(1..200) {
+                        a.push(x.clone());
+                    }
+                }
+            }
+        }
+        Value::Object(o) if !o.is_empty() => {
+            let k = o.keys().nth(rng.random_range(0..o.len())).cloned();
+            if let Some(k) = k {
+                if rng.random_bool(0.5) {
+                    o.remove(&k);
+                } else {
+                    o.insert(k, Value::from("x"));
+                }
+            }
+        }
+        _ => *node = Value::from(rng.random_range(-1000..1000)),
+    }
+}
+
+/// A mutated text: 1–4 structured mutations, sometimes cut short or with a bare NaN put in.
+fn mutant(seed_text: &str, rng: &mut StdRng) -> String {
+    let Ok(mut v) = serde_json::from_str::<Value>(seed_text) else {
+        return seed_text.to_string();
+    };
+    for _ in 0..rng.random_range(1..=4) {
+        mutate(&mut v, rng);
+    }
+    let text = serde_json::to_string(&v).unwrap_or_default();
+    match rng.random_range(0..20) {
+        0 => {
+            let mut cut = rng.random_range(0..=text.len());
+            while !text.is_char_boundary(cut) {
+                cut -= 1;
+            }
+            text[..cut].to_string()
+        }
+        1 => text.replacen("0", "NaN", 1),
+        _ => text,
+    }
+}
+
+/// What every accepted garment must hold.
+fn check_invariants(g: &Garment) {
+    for p in &g.pieces {
+        let a = p.signed_area();
+        assert!(a.is_finite() && a > 0.0, "piece {} area {a}", p.name);
+        let (lo, hi) = p.bounding_box();
+        assert!((hi.x - lo.x).max(hi.y - lo.y) <= MAX_PIECE_SIZE_MM);
+        assert!(p.perimeter().is_finite());
+    }
+    for s in &g.seams {
+        assert!(s.a != s.b);
+        assert!(s.a.piece < g.pieces.len() && s.a.segment < g.pieces[s.a.piece].boundary.len());
+        assert!(s.b.piece < g.pieces.len() && s.b.segment < g.pieces[s.b.piece].boundary.len());
+    }
+}
+
+/// Run executions until `budget` executions or `time` pass; returns (executions, accepted).
+fn campaign(seed: u64, budget: usize, time: Duration) -> (usize, usize) {
+    let seeds = corpus();
+    assert!(seeds.len() > 20, "the corpus is missing");
+    let mut rng = StdRng::seed_from_u64(seed);
+    let t0 = Instant::now();
+    let (mut runs, mut accepted) = (0, 0);
+    while runs < budget && t0.elapsed() < time {
+        let text = mutant(&seeds[rng.random_range(0..seeds.len())], &mut rng);
+        let t = Instant::now();
+        let r = std::panic::catch_unwind(|| load_text(&text, "fuzz"));
+        let Ok(r) = r else { panic!("panic on input:\n{text}") };
+        assert!(t.elapsed() < Duration::from_secs(1), "slow ({:?}) on:\n{text}", t.elapsed());
+        match r {
+            Ok(l) => {
+                check_invariants(&l.garment);
+                accepted += 1;
+            }
+            Err(e) => {
+                let m = e.to_string();
+                assert!(m.len() < 4000, "a message of {} bytes", m.len());
+                assert!(!m.contains("inf mm") && !m.contains("NaN mm"), "{m}");
+            }
+        }
+        runs += 1;
+    }
+    (runs, accepted)
+}
+
+#[test]
+fn fuzz_short_pass() {
+    let (runs, accepted) = campaign(14, usize::MAX, SHORT_PASS);
+    assert!(runs > 100, "only {runs} executions in {SHORT_PASS:?}");
+    assert!(accepted > 0);
+}
+
+/// The full campaign (`--ignored`); `UNSEAM_FUZZ_EXECS` executions (default 100 000).
+#[test]
+#[ignore]
+fn fuzz_campaign() {
+    let n = std::env::var("UNSEAM_FUZZ_EXECS").ok().and_then(|s| s.parse().ok()).unwrap_or(100_000);
+    let t0 = Instant::now();
+    let (runs, accepted) = campaign(2026, n, Duration::from_secs(24 * 3600));
+    println!(
+        "fuzz campaign: {runs} parser executions, {accepted} accepted, 0 panics, {:.1} s",
+        t0.elapsed().as_secs_f64()
+    );
+    assert_eq!(runs, n);
+}
