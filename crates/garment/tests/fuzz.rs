@@ -214,3 +214,18 @@ fn fuzz_campaign() {
     );
     assert_eq!(runs, n);
 }
+
+/// Found by the campaign: a curvature whose params were repeated 200 times printed the whole
+/// JSON value (4 KB) in its message; raw JSON in messages is now cut to 80 characters.
+#[test]
+fn fuzz_regression_a_huge_curvature_gives_a_short_message() {
+    let params: Vec<String> = (0..300).map(|_| "[0.5, 0.5]".to_string()).collect();
+    let text = format!(
+        r#"{{"pattern": {{"panels": {{"p": {{"vertices": [[0, 0], [40, 0], [40, 30]],
+        "edges": [{{"endpoints": [0, 1], "curvature": {{"type": "cubic", "params": [{}]}}}},
+                  {{"endpoints": [1, 2]}}, {{"endpoints": [2, 0]}}]}}}}, "stitches": []}}}}"#,
+        params.join(", ")
+    );
+    let e = load_text(&text, "f").err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(e.contains("is not a GarmentCode curve") && e.len() < 600, "{e}");
+}

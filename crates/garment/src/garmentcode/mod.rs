@@ -208,6 +208,12 @@ fn check_counts(json: &GcFile, file: &str) -> Result<(), GarmentError> {
     Ok(())
 }
 
+/// A JSON value for a message: at most 80 characters (then `…`).
+fn short_json(v: &Value) -> String {
+    let s = v.to_string();
+    if s.chars().count() > 80 { s.chars().take(80).chain("…".chars()).collect() } else { s }
+}
+
 /// Mirror a piece x → −x in its own coordinates (seen from the other side of the fabric).
 fn mirror(piece: &mut Piece) {
     for seg in &mut piece.boundary {
@@ -270,15 +276,17 @@ fn decode_edge(
     };
     if curv.is_array() {
         // Legacy: `"curvature": [u, v]` is a quadratic with one control point.
-        let (u, v) = uv(curv).ok_or_else(|| bad(format!("curvature {curv} is not [u, v]")))?;
+        let (u, v) =
+            uv(curv).ok_or_else(|| bad(format!("curvature {} is not [u, v]", short_json(curv))))?;
         return Ok(EdgeShape::Cubic(quadratic_to_cubic(s, rel_to_abs(s, e, u, v), e)));
     }
     let kind = curv.get("type").and_then(Value::as_str).unwrap_or("");
     let params: &[Value] = curv.get("params").and_then(Value::as_array).map_or(&[], Vec::as_slice);
     let shape_error = || {
         bad(format!(
-            "curvature {curv} is not a GarmentCode curve; expected {{\"type\": \"quadratic\" | \
-             \"cubic\" | \"circle\", \"params\": …}} as described in FORMAT.md §3"
+            "curvature {} is not a GarmentCode curve; expected {{\"type\": \"quadratic\" | \
+             \"cubic\" | \"circle\", \"params\": …}} as described in FORMAT.md §3",
+            short_json(curv)
         ))
     };
     match (kind, params) {
@@ -339,8 +347,9 @@ fn decode_stitch(
         Some(Value::String(s)) if s == "right_wrong" => true,
         Some(other) => {
             return Err(bad(format!(
-                "the third element {other} is not \"right_wrong\"; a stitch is [side, side] or \
-                 [side, side, \"right_wrong\"]"
+                "the third element {} is not \"right_wrong\"; a stitch is [side, side] or \
+                 [side, side, \"right_wrong\"]",
+                short_json(other)
             )));
         }
     };
@@ -348,7 +357,10 @@ fn decode_stitch(
         let (Some(panel), Some(edge)) =
             (v.get("panel").and_then(Value::as_str), v.get("edge").and_then(Value::as_u64))
         else {
-            return Err(bad(format!("side {v} is not {{\"panel\": name, \"edge\": index}}")));
+            return Err(bad(format!(
+                "side {} is not {{\"panel\": name, \"edge\": index}}",
+                short_json(v)
+            )));
         };
         let Some(p) = names.iter().position(|n| n.as_str() == panel) else {
             return Err(GarmentError::UnknownPiece {
