@@ -201,11 +201,8 @@ fn edge_counts_ungraded(g: &Garment, opts: &MeshOptions) -> Option<Vec<Vec<usize
                 .map(|seg| {
                     let len = seg.length();
                     let own = (len / opts.spacing_mm).ceil();
-                    (len.is_finite() && len > 0.0)
-                        .then(
-                            || if own < u32::MAX as f64 { own as usize } else { u32::MAX as usize },
-                        )
-                        .map(|n| n.max(min_edges))
+                    let own = if own < u32::MAX as f64 { own as usize } else { u32::MAX as usize };
+                    (len.is_finite() && len > 0.0).then_some(own.max(min_edges))
                 })
                 .collect()
         })
