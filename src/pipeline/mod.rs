@@ -4,6 +4,7 @@
 //! (`unseam_io::StagedFolder`: lock, manifest, swap) → a short human summary. Each stage is timed
 //! into `report.json`.
 
+pub mod budget;
 pub mod inputs;
 pub mod job;
 pub mod method;
@@ -64,6 +65,8 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
     let (group, tile, tile_warnings) = inputs::group_and_tile(job)?;
     stages.finish(s);
     let method = method::resolve(job, &group)?;
+    let est = budget::estimate(&loaded.garment, method.name(), job, &tile, job.max_memory_mb * 1e6);
+    budget::check(&est, job.max_memory_mb, "the run", "--max-memory-mb")?;
     let s = stages.start("method", 0);
     let outcome = method::parameterize(method, &loaded.garment, &group, job)?;
     stages.finish(s);

@@ -53,10 +53,14 @@ struct Stitch {
 /// `_specification` suffix).
 pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, GarmentError> {
     let file = source_name;
-    let json: GcFile = serde_json::from_str(text).map_err(|e| GarmentError::json(file, &e))?;
+    let json: GcFile =
+        serde_json::from_str(text).map_err(|e| GarmentError::json(file, text, &e))?;
     let units_in_meter = json.properties.units_in_meter.unwrap_or(100.0);
     if !(units_in_meter.is_finite() && units_in_meter > 0.0) {
-        return Err(GarmentError::BadUnitsInMeter { file: file.into(), value: units_in_meter });
+        return Err(GarmentError::BadUnitsInMeter {
+            file: file.into(),
+            value: crate::error::Num(units_in_meter),
+        });
     }
     if json.properties.curvature_coords.as_deref() == Some("absolute") {
         return Err(GarmentError::Unsupported {
@@ -68,6 +72,7 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
     }
     let scale = 1000.0 / units_in_meter;
     let names: Vec<&String> = json.pattern.panels.keys().collect();
+    check_counts(&json, file)?;
 
     // Edge geometry in mm, panel-local coordinates as stored.
     let mut shapes: Vec<Vec<EdgeShape>> = Vec::with_capacity(names.len());
@@ -165,7 +170,48 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
     seams.sort_by_key(|s| (s.a, s.b));
 
     let garment = Garment { name: garment_name(file), pieces, seams };
-    finish(garment, file)
+    let units = format!(
+        "\"units_in_meter\": {} ({} mm each)",
+        crate::error::Num(units_in_meter),
+        crate::error::Num(scale)
+    );
+    finish(garment, file, &units)
+}
+
+/// The caps of [`validate`](crate::validate) on panels and edges, before any geometry is built
+/// (an arc may become up to 64 segments, its partner as many).
+fn check_counts(json: &GcFile, file: &str) -> Result<(), GarmentError> {
+    use crate::validate::{MAX_PIECES, MAX_SEGMENTS, MAX_SEGMENTS_PER_PIECE};
+    let too_many = |what: String, count, items, limit| GarmentError::TooMany {
+        file: file.into(),
+        what,
+        count,
+        items,
+        limit,
+        hint: "split the pattern into several garments",
+    };
+    let panels = &json.pattern.panels;
+    if panels.len() > MAX_PIECES {
+        return Err(too_many("the pattern".into(), panels.len(), "panels", MAX_PIECES));
+    }
+    let mut total = 0usize;
+    for (name, panel) in panels {
+        if panel.edges.len() > MAX_SEGMENTS_PER_PIECE {
+            let what = format!("panel '{name}'");
+            return Err(too_many(what, panel.edges.len(), "edges", MAX_SEGMENTS_PER_PIECE));
+        }
+        total += panel.edges.len();
+    }
+    if total > MAX_SEGMENTS {
+        return Err(too_many("the pattern".into(), total, "edges", MAX_SEGMENTS));
+    }
+    Ok(())
+}
+
+/// A JSON value for a message: at most 80 characters (then `…`).
+fn short_json(v: &Value) -> String {
+    let s = v.to_string();
+    if s.chars().count() > 80 { s.chars().take(80).chain("…".chars()).collect() } else { s }
 }
 
 /// Mirror a piece x → −x in its own coordinates (seen from the other side of the fabric).
@@ -230,15 +276,17 @@ fn decode_edge(
     };
     if curv.is_array() {
         // Legacy: `"curvature": [u, v]` is a quadratic with one control point.
-        let (u, v) = uv(curv).ok_or_else(|| bad(format!("curvature {curv} is not [u, v]")))?;
+        let (u, v) =
+            uv(curv).ok_or_else(|| bad(format!("curvature {} is not [u, v]", short_json(curv))))?;
         return Ok(EdgeShape::Cubic(quadratic_to_cubic(s, rel_to_abs(s, e, u, v), e)));
     }
     let kind = curv.get("type").and_then(Value::as_str).unwrap_or("");
     let params: &[Value] = curv.get("params").and_then(Value::as_array).map_or(&[], Vec::as_slice);
     let shape_error = || {
         bad(format!(
-            "curvature {curv} is not a GarmentCode curve; expected {{\"type\": \"quadratic\" | \
-             \"cubic\" | \"circle\", \"params\": …}} as described in FORMAT.md §3"
+            "curvature {} is not a GarmentCode curve; expected {{\"type\": \"quadratic\" | \
+             \"cubic\" | \"circle\", \"params\": …}} as described in FORMAT.md §3",
+            short_json(curv)
         ))
     };
     match (kind, params) {
@@ -262,13 +310,16 @@ fn decode_edge(
                 return Err(shape_error());
             };
             let radius = r * scale;
-            CircleArc::from_garmentcode(s, e, radius, large, right).map(EdgeShape::Arc).ok_or_else(|| {
-                bad(format!(
-                    "the circle arc's radius {radius} mm cannot span its chord of {} mm; the radius \
+            CircleArc::from_garmentcode(s, e, radius, large, right).map(EdgeShape::Arc).ok_or_else(
+                || {
+                    bad(format!(
+                        "the circle arc's radius {} mm cannot span its chord of {} mm; the radius \
                      must be at least half the chord",
-                    (e - s).hypot()
-                ))
-            })
+                        crate::Mm(radius),
+                        crate::Mm((e - s).hypot())
+                    ))
+                },
+            )
         }
         _ => Err(shape_error()),
     }
@@ -296,8 +347,9 @@ fn decode_stitch(
         Some(Value::String(s)) if s == "right_wrong" => true,
         Some(other) => {
             return Err(bad(format!(
-                "the third element {other} is not \"right_wrong\"; a stitch is [side, side] or \
-                 [side, side, \"right_wrong\"]"
+                "the third element {} is not \"right_wrong\"; a stitch is [side, side] or \
+                 [side, side, \"right_wrong\"]",
+                short_json(other)
             )));
         }
     };
@@ -305,7 +357,10 @@ fn decode_stitch(
         let (Some(panel), Some(edge)) =
             (v.get("panel").and_then(Value::as_str), v.get("edge").and_then(Value::as_u64))
         else {
-            return Err(bad(format!("side {v} is not {{\"panel\": name, \"edge\": index}}")));
+            return Err(bad(format!(
+                "side {} is not {{\"panel\": name, \"edge\": index}}",
+                short_json(v)
+            )));
         };
         let Some(p) = names.iter().position(|n| n.as_str() == panel) else {
             return Err(GarmentError::UnknownPiece {
