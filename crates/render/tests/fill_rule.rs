@@ -80,7 +80,7 @@ fn tshirt_pieces_have_no_double_cover_and_no_holes() {
         let covered = counts.iter().filter(|&&c| c == 1).count() as f64;
         let k = p.frame.px_per_mm;
         let mp = param.piece(&p.name).expect("piece");
-        let area: f64 = (0..mp.triangles.len())
+        let area: f64 = (0..mp.triangles().len())
             .map(|t| {
                 let [a, b, c] = mp.triangle_xy(t);
                 0.5 * (b - a).cross(c - a)
