@@ -102,8 +102,8 @@ pub fn read_run_folder(dir: &Path) -> Result<RunFolder, DrapeError> {
         })?;
         let (mut lo, mut hi) = piece.bounding_box();
         for v in mesh.vertices() {
-            lo = kurbo::Point::new(lo.x.min(v.x), lo.y.min(v.y));
-            hi = kurbo::Point::new(hi.x.max(v.x), hi.y.max(v.y));
+            lo = unseam_geom::Point::new(lo.x.min(v.x), lo.y.min(v.y));
+            hi = unseam_geom::Point::new(hi.x.max(v.x), hi.y.max(v.y));
         }
         frames.push(PieceFrame::around(lo, hi, allowance, dpi).0);
     }

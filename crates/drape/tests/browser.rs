@@ -16,7 +16,6 @@
 //! printed (a skipped test must never look like a passed one by accident).
 
 use image::RgbaImage;
-use kurbo::Point;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -27,6 +26,7 @@ use unseam_drape::glb::garment3d_glb;
 use unseam_drape::placement::start_positions;
 use unseam_drape::viewer::{BACKGROUND_RGB, drape_html};
 use unseam_drape::{SewnGarment, SewnPiece};
+use unseam_geom::Point;
 use unseam_param::PieceFrame;
 use unseam_param::PieceParam;
 use unseam_render::{ExportPiece, GlbPiece, encode_png, garment_glb, pack};

@@ -13,8 +13,8 @@
 //! smaller than the tolerance may be missed — both far below the precision of cut fabric.
 
 use crate::{Curve, Piece};
-use kurbo::{ParamCurve, Point};
 use unseam_geom::segments_cross;
+use unseam_geom::{ParamCurve, Point};
 
 /// Largest distance (mm) between a curve and the polyline that stands for it.
 pub const FLATTEN_TOLERANCE_MM: f64 = 0.01;
@@ -127,7 +127,7 @@ fn meeting_point(p1: Point, p2: Point, q1: Point, q2: Point) -> Point {
 mod tests {
     use super::*;
     use crate::Segment;
-    use kurbo::{CubicBez, Line};
+    use unseam_geom::{CubicBez, Line};
 
     fn lines(points: &[(f64, f64)]) -> Piece {
         let n = points.len();

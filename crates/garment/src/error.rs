@@ -6,8 +6,8 @@
 //! what to do. Coordinates and lengths are printed in millimetres, the unit the garment is
 //! held in after loading, rounded to 3 decimals.
 
-use kurbo::Point;
 use std::fmt;
+use unseam_geom::Point;
 
 /// A length in mm, printed with at most 3 decimals and no trailing zeros (`10`, `0.5`, `12.346`);
 /// lengths of a million mm or more in scientific notation (`2.540e7`), so a message never holds

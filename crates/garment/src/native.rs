@@ -16,9 +16,9 @@ use crate::error::{At, GarmentError, Mm, SeamLabel};
 use crate::load::{Loaded, finish};
 use crate::names::{quoted_list, segment_list};
 use crate::{Curve, Garment, Piece, Placement, Seam, Segment, SegmentRef};
-use kurbo::{CubicBez, Line, Point};
 use serde::Deserialize;
 use std::fmt::Write as _;
+use unseam_geom::{CubicBez, Line, Point};
 
 /// The native format version this build reads and writes.
 pub const FORMAT_VERSION: u64 = 1;

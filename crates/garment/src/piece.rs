@@ -1,7 +1,7 @@
 //! A piece: one flat fabric shape, drawn as seen from its printed side.
 
 use crate::segment::Segment;
-use kurbo::Point;
+use unseam_geom::Point;
 
 /// Where a piece sat in 3D in the source file (GarmentCode keeps a rough placement around the
 /// body for its cloth simulator). Kept for a 3D preview; never used for 2D mapping.
@@ -67,12 +67,12 @@ impl Piece {
 
     /// Axis-aligned bounding box of the exact curves: (min, max).
     pub fn bounding_box(&self) -> (Point, Point) {
-        use kurbo::Shape;
-        let mut rect: Option<kurbo::Rect> = None;
+        use unseam_geom::Shape;
+        let mut rect: Option<unseam_geom::Rect> = None;
         for seg in &self.boundary {
             let r = match seg.curve {
                 crate::Curve::Line(l) => l.bounding_box(),
-                crate::Curve::Cubic(c) => kurbo::ParamCurveExtrema::bounding_box(&c),
+                crate::Curve::Cubic(c) => unseam_geom::ParamCurveExtrema::bounding_box(&c),
             };
             rect = Some(rect.map_or(r, |a| a.union(r)));
         }

@@ -3,7 +3,7 @@
 //! Arclength queries take an explicit accuracy in mm (kurbo's `arclen(accuracy)` convention);
 //! lines answer exactly.
 
-use kurbo::{CubicBez, Line, ParamCurve, ParamCurveArclen, ParamCurveDeriv, Point, Vec2};
+use unseam_geom::{CubicBez, Line, ParamCurve, ParamCurveArclen, ParamCurveDeriv, Point, Vec2};
 
 /// Arclength accuracy (mm) used by the convenience queries that take none.
 pub const ARCLEN_ACCURACY_MM: f64 = 1e-9;
@@ -101,7 +101,7 @@ impl Curve {
     }
 
     /// The curve mapped through an affine map.
-    pub fn transformed(&self, a: kurbo::Affine) -> Curve {
+    pub fn transformed(&self, a: unseam_geom::Affine) -> Curve {
         match self {
             Curve::Line(l) => Curve::Line(a * *l),
             Curve::Cubic(c) => Curve::Cubic(a * *c),

@@ -25,8 +25,8 @@ use crate::crossing::find_crossing;
 use crate::error::{At, GarmentError, Mm, Num, SeamLabel, Warning};
 use crate::names::{is_valid_name, quoted_list, segment_list};
 use crate::{Curve, Garment, Piece, Seam, SegmentRef};
-use kurbo::Point;
 use std::collections::{BTreeMap, BTreeSet};
+use unseam_geom::Point;
 
 /// Relative seam length difference |a − b| / max(a, b) above which a warning is given.
 pub const SEAM_MISMATCH_WARN: f64 = 0.01;

@@ -98,8 +98,8 @@ fn tube_with_a_clockwise_front_keeps_its_seams() {
     // The seam rule in the counter-clockwise orientation: a's start meets b's end, i.e. the
     // front's right side, run upwards, meets the back's left side run downwards.
     let (a, b) = (g.segment(g.seams[0].a), g.segment(g.seams[0].b));
-    assert_eq!(a.curve.start(), kurbo::Point::new(500.0, 0.0));
-    assert_eq!(b.curve.end(), kurbo::Point::new(0.0, 0.0));
+    assert_eq!(a.curve.start(), unseam_geom::Point::new(500.0, 0.0));
+    assert_eq!(b.curve.end(), unseam_geom::Point::new(0.0, 0.0));
     let example = root().join("examples/tube.unseam.json");
     let tube = load_garment(&example).unwrap_or_else(|e| panic!("{e}")).garment;
     assert_eq!(g, tube);

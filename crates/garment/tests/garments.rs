@@ -3,13 +3,13 @@
 //! direction it must preserve (checked against the 3D placement), the arc tolerance, file-order
 //! independence, the seam-length figures of FORMAT.md §9, and the native round trip.
 
-use kurbo::{Affine, Point};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use unseam_garment::{
     ARC_TOLERANCE_MM, CircleArc, Curve, Garment, Loaded, Warning, import_garmentcode, load_garment,
     load_text, read_native, write_native,
 };
+use unseam_geom::{Affine, Point};
 
 const GARMENTS: [&str; 5] = ["tshirt", "pants", "circle_skirt", "skirt_8_panels", "shirt_lapel"];
 const EXAMPLES: [&str; 3] = ["tube", "dart", "sleeve"];

@@ -13,7 +13,8 @@ mod predicates;
 
 pub use affine::AffineColumns;
 pub use kurbo::{
-    Affine, CubicBez, Line, ParamCurve, ParamCurveArclen, ParamCurveDeriv, Point, Vec2,
+    Affine, CubicBez, Line, ParamCurve, ParamCurveArclen, ParamCurveDeriv, ParamCurveExtrema,
+    ParamCurveNearest, Point, Rect, Shape, Vec2,
 };
 pub use linear::{Linear2, SingularValues};
 pub use polygon::{point_in_polygon, polygon_signed_area};

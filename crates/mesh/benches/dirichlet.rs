@@ -4,8 +4,8 @@
 //! Run `cargo bench -p unseam-mesh --bench dirichlet` (`-- --test` for a smoke run).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use kurbo::Point;
 use std::path::Path;
+use unseam_geom::Point;
 use unseam_mesh::{
     Components, CrossAt, DirichletSolver, EdgeWeights, MeshOptions, PiecePart, Role, mesh_garment,
 };

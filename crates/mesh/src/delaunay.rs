@@ -9,12 +9,12 @@
 //! vertices stay vertices `0..n` of the result, unmoved.
 
 use crate::error::MeshError;
-use kurbo::Point;
 use spade::{
     AngleLimit, ConstrainedDelaunayTriangulation, DelaunayTriangulation, Point2,
     RefinementParameters, Triangulation,
 };
 use std::collections::HashSet;
+use unseam_geom::Point;
 use unseam_geom::{Orientation, orient2d};
 
 /// A refined polygon: the polygon's points first, then the interior points, then Steiner points.

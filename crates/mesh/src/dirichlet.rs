@@ -40,7 +40,7 @@ use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
 use faer::sparse::{SparseColMat, Triplet};
 use faer::{Mat, Side};
-use kurbo::{Affine, Point, Vec2};
+use unseam_geom::{Affine, Point, Vec2};
 
 /// Largest deviation of AᵀA from the identity accepted for a transfer's linear part.
 const ISOMETRY_TOLERANCE: f64 = 1e-9;

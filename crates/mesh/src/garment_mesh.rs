@@ -16,10 +16,10 @@ use crate::sampling::{
     BoundarySamples, BoundaryVertex, edge_counts, equalise_seams, grade, sample_with_counts,
 };
 use crate::triangulate::{LoopError, triangulate_loop};
-use kurbo::Point;
 use rayon::prelude::*;
 use serde::Serialize;
 use unseam_garment::Garment;
+use unseam_geom::Point;
 
 /// How many times the sampling around a boundary self-crossing is doubled before giving up.
 pub const MAX_RESAMPLING_ROUNDS: usize = 6;

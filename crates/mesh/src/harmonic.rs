@@ -11,7 +11,7 @@
 use crate::dirichlet::{Components, DirichletSolver, EdgeWeights, PiecePart, Role};
 use crate::error::MeshError;
 use crate::laplacian::CrossAt;
-use kurbo::Point;
+use unseam_geom::Point;
 
 const NOT_FIXED: usize = usize::MAX;
 

@@ -8,7 +8,7 @@
 
 use crate::error::MeshError;
 use faer::sparse::{SparseColMat, Triplet};
-use kurbo::Point;
+use unseam_geom::Point;
 
 /// Where |e1 × e2| in cot = (e1 · e2) / |e1 × e2| is evaluated. Mathematically it is twice the
 /// triangle's area at every corner; in floating point the two choices round differently in the

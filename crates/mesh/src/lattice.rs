@@ -19,8 +19,8 @@
 //! than the clearance" from the 3 × 3 cells around a point. No triangulation crate offers a
 //! clipped lattice with clearance.
 
-use kurbo::{Point, Vec2};
 use std::collections::HashMap;
+use unseam_geom::{Point, Vec2};
 
 /// √3/2: the row spacing of a hexagonal lattice of side 1.
 const ROW: f64 = 0.866_025_403_784_438_6;

@@ -4,8 +4,8 @@
 //! Angles are computed from edge vectors with `atan2(|cross|, dot)`, which is accurate for angles
 //! near 0 and π (unlike `acos` of a normalised dot product).
 
-use kurbo::{Point, Vec2};
 use serde::Serialize;
+use unseam_geom::{Point, Vec2};
 
 /// A boundary vertex whose interior angle (between its two boundary edges, measured inside the
 /// piece) is too sharp for the triangles next to it to reach the angle limit without moving or

@@ -21,8 +21,8 @@
 
 use crate::error::MeshError;
 use crate::options::MeshOptions;
-use kurbo::Point;
 use unseam_garment::{Curve, Garment, SegmentRef};
+use unseam_geom::Point;
 
 /// Largest ratio between the lengths of the two boundary edges meeting at a segment endpoint.
 pub const MAX_EDGE_RATIO: f64 = 1.5;
@@ -288,8 +288,8 @@ fn point_at(curve: &Curve, len: f64, s: f64) -> Point {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kurbo::{CubicBez, Line};
     use unseam_garment::{Piece, Seam, Segment};
+    use unseam_geom::{CubicBez, Line};
 
     fn square(name: &str, size: f64) -> Piece {
         let p = [(0.0, 0.0), (size, 0.0), (size, size), (0.0, size)];
@@ -333,7 +333,7 @@ mod tests {
         // a.right, finer every round.
         let mut eased = g.clone();
         for seg in &mut eased.pieces[1].boundary {
-            seg.curve = seg.curve.transformed(kurbo::Affine::scale_non_uniform(1.0, 0.1));
+            seg.curve = seg.curve.transformed(unseam_geom::Affine::scale_non_uniform(1.0, 0.1));
         }
         eased.seams = vec![seam(0, 1, 1, 3), seam(0, 0, 1, 0)];
         assert_eq!(boundary_edge_total(&eased, &opts, 10_000_000), None);

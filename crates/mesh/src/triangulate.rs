@@ -14,11 +14,11 @@
 
 use crate::lattice::{boundary_row, lattice_points};
 use crate::options::{Interior, MeshOptions};
-use kurbo::Point;
 use spade::handles::FixedFaceHandle;
 use spade::{
     AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation,
 };
+use unseam_geom::Point;
 
 /// A triangulated loop: the loop's points first, in their order, then Steiner points.
 #[derive(Debug, Clone, PartialEq)]

@@ -3,7 +3,7 @@
 //! two squares gives one continuous field, reusing the symbolic factorisation gives the same
 //! solution as a fresh one, and misuse is a typed error.
 
-use kurbo::{Affine, Point, Vec2};
+use unseam_geom::{Affine, Point, Vec2};
 use unseam_mesh::{
     Components, CrossAt, DirichletSolver, EdgeWeights, MeshError, MeshOptions, PiecePart, Role,
     cotan_laplacian, triangulate_polygon,

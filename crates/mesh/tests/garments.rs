@@ -3,10 +3,10 @@
 //! lie on the input curves, the mesh covers the piece, angles meet the limit away from sharp input
 //! corners, and the output is deterministic.
 
-use kurbo::{ParamCurveNearest, Point};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use unseam_garment::{Curve, Garment};
+use unseam_geom::{ParamCurveNearest, Point};
 use unseam_mesh::{GarmentMesh, MeshOptions, PieceMesh, mesh_garment};
 
 fn root() -> PathBuf {

@@ -3,8 +3,8 @@
 //! space, linear functions are reproduced exactly (linear precision), one factorisation serves
 //! several right-hand sides, and bad input is a typed error.
 
-use kurbo::Point;
 use std::path::Path;
+use unseam_geom::Point;
 use unseam_mesh::{
     HarmonicSolver, MeshError, MeshOptions, cotan_laplacian, harmonic_map, mesh_garment,
     triangulate_polygon,

@@ -9,10 +9,10 @@
 //! the circle skirt with the default field, and the circle skirt's harmonic field (whose four
 //! ±1/4 singularities the default angle-based field avoids).
 
-use kurbo::{Point, Vec2};
 use std::path::{Path, PathBuf};
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
 use unseam_garment::{Garment, load_garment};
+use unseam_geom::{Point, Vec2};
 use unseam_methods::stages::crossfield::{PieceCrossField, garment_cross_fields};
 use unseam_methods::{FieldKind, FieldOptions};
 

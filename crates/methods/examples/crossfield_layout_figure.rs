@@ -6,10 +6,10 @@
 //! `cargo run --release -p unseam-methods --example crossfield_layout_figure [garment] [tile_mm]`
 //! writes docs/images/crossfield-layout-<garment>.png (default: tshirt, 60 mm, p4).
 
-use kurbo::Point;
 use std::path::PathBuf;
 use tiny_skia::{Color, Paint, PathBuilder, Pixmap, Stroke, Transform};
 use unseam_garment::load_garment;
+use unseam_geom::Point;
 use unseam_methods::CrossfieldOptions;
 use unseam_methods::stages::crossfield::crossfield;
 use unseam_param::PieceParam;

@@ -66,7 +66,7 @@ pub fn naive(
         .map(|(piece, pm)| {
             let (min, max) = piece.bounding_box();
             // The translation taking the piece's box corner to its place on the bolt.
-            let offset = kurbo::Vec2::new(cursor - min.x, -min.y);
+            let offset = unseam_geom::Vec2::new(cursor - min.x, -min.y);
             cursor += (max.x - min.x) + NAIVE_GAP_MM;
             let uv = pm
                 .triangles

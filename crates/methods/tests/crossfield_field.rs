@@ -32,7 +32,7 @@ fn fields(g: &Garment, kind: FieldKind, spacing_mm: f64) -> Vec<PieceCrossField>
 }
 
 /// Distance from p to the piece's sampled boundary polygon (mm).
-fn boundary_distance(f: &PieceCrossField, p: kurbo::Point) -> f64 {
+fn boundary_distance(f: &PieceCrossField, p: unseam_geom::Point) -> f64 {
     let v = &f.field.vertices;
     let nb = f.field.boundary.len();
     (0..nb)
@@ -250,7 +250,7 @@ fn separatrix_count_per_singularity_is_four_minus_index() {
 }
 
 /// Angle (degrees) between direction d and the nearest arm of the cross z.
-fn arm_angle_deg(z: kurbo::Vec2, d: kurbo::Vec2) -> f64 {
+fn arm_angle_deg(z: unseam_geom::Vec2, d: unseam_geom::Vec2) -> f64 {
     let arm = z.y.atan2(z.x) / 4.0;
     let a = d.y.atan2(d.x) - arm;
     let q = std::f64::consts::FRAC_PI_2;
@@ -259,7 +259,7 @@ fn arm_angle_deg(z: kurbo::Vec2, d: kurbo::Vec2) -> f64 {
 }
 
 /// z at p by linear interpolation in the containing triangle.
-fn field_at(f: &PieceCrossField, p: kurbo::Point) -> Option<kurbo::Vec2> {
+fn field_at(f: &PieceCrossField, p: unseam_geom::Point) -> Option<unseam_geom::Vec2> {
     let v = &f.field.vertices;
     f.field.triangles.iter().find_map(|t| {
         let [a, b, c] = t.map(|i| v[i as usize]);
@@ -360,7 +360,7 @@ fn trace_streamline_from_a_seam_point_crosses_the_sleeve_to_the_exact_boundary()
             let t = seg.curve.param_at_arclen(s * seg.length(), ARCLEN_ACCURACY_MM);
             let start = seg.curve.eval(t);
             let tangent = seg.curve.deriv(t);
-            let inward = kurbo::Vec2::new(-tangent.y, tangent.x);
+            let inward = unseam_geom::Vec2::new(-tangent.y, tangent.x);
             let start_end = StreamEnd::Boundary { segment, s };
             let Some(l) = trace_streamline(g, pi, f, start, start_end, inward) else {
                 panic!("{}: no streamline from segment {segment} at s = {s}", piece.name);
@@ -390,14 +390,14 @@ fn trace_streamline_rejects_a_zero_direction_and_a_bad_piece() {
     let f = &fs[0];
     let p = f.field.vertices[f.field.vertices.len() - 1];
     let end = StreamEnd::Boundary { segment: 0, s: 0.5 };
-    assert!(trace_streamline(g, 0, f, p, end, kurbo::Vec2::ZERO).is_none());
-    assert!(trace_streamline(g, 99, f, p, end, kurbo::Vec2::new(1.0, 0.0)).is_none());
+    assert!(trace_streamline(g, 0, f, p, end, unseam_geom::Vec2::ZERO).is_none());
+    assert!(trace_streamline(g, 99, f, p, end, unseam_geom::Vec2::new(1.0, 0.0)).is_none());
 }
 
 /// An L-shaped piece: five convex corners and one reflex corner at (100, 100).
 fn l_shape() -> Garment {
-    use kurbo::{Line, Point};
     use unseam_garment::{Curve, Piece, Segment};
+    use unseam_geom::{Line, Point};
     let p =
         [(0.0, 0.0), (200.0, 0.0), (200.0, 100.0), (100.0, 100.0), (100.0, 200.0), (0.0, 200.0)]
             .map(Point::from);

@@ -40,7 +40,7 @@ fn run_returns_what_the_stage_functions_return() {
     let direct =
         stages::sixfold::sixfold(&g, &p6m.group, 60.0, &opts.sixfold).expect("sixfold runs");
     assert_eq!(six.parameterization, direct.parameterization);
-    assert_eq!(six.parameterization.method, "sixfold");
+    assert_eq!(six.parameterization.method(), unseam_param::MethodName::Sixfold);
     assert!(six.warnings.is_empty(), "p6m has reflections: {:?}", six.warnings);
     let MethodReport::Sixfold(stats) = &six.report else { panic!("{:?}", six.report) };
     assert_eq!(stats.output_triangles, direct.stats.output_triangles);
@@ -48,7 +48,7 @@ fn run_returns_what_the_stage_functions_return() {
     let p4g = print(GroupName::P4g, 60.0);
     let naive = Method::Naive.run(&g, &p4g, &opts).expect("naive runs");
     let mesh = unseam_mesh::mesh_garment(&g, &opts.naive.mesh).expect("meshes");
-    assert_eq!(naive.parameterization, stages::naive(&g, &mesh, &p4g.group, 60.0));
+    assert_eq!(naive.parameterization, stages::naive(&g, &mesh, &p4g.group, 60.0).expect("naive"));
     assert_eq!(naive.report, MethodReport::Naive);
     let json = serde_json::to_value(&six.report).expect("serialises");
     assert_eq!(json["method"], "sixfold");

@@ -5,8 +5,8 @@
 //! Accuracy: arclengths to [`ACCURACY_MM`]; nearest points through kurbo's
 //! `ParamCurveNearest` to the same accuracy.
 
-use kurbo::{ParamCurveNearest, Point, Vec2};
 use unseam_garment::Curve;
+use unseam_geom::{ParamCurveNearest, Point, Vec2};
 
 /// Arclength and nearest-point accuracy, mm.
 pub const ACCURACY_MM: f64 = 1e-7;
@@ -71,10 +71,10 @@ impl ArcCurve {
     }
 
     /// Bounding box of the exact curve.
-    pub fn bounding_box(&self) -> kurbo::Rect {
+    pub fn bounding_box(&self) -> unseam_geom::Rect {
         match self.curve {
-            Curve::Line(l) => kurbo::Rect::from_points(l.p0, l.p1),
-            Curve::Cubic(c) => kurbo::ParamCurveExtrema::bounding_box(&c),
+            Curve::Line(l) => unseam_geom::Rect::from_points(l.p0, l.p1),
+            Curve::Cubic(c) => unseam_geom::ParamCurveExtrema::bounding_box(&c),
         }
     }
 }

@@ -8,7 +8,7 @@
 //! not the mesher's boundary records, not the method's internals.
 
 use crate::grid::Grid;
-use kurbo::{Point, Rect};
+use unseam_geom::{Point, Rect};
 use unseam_param::{PieceParam, Side};
 
 /// Where a point was located on the mesh boundary.

@@ -45,7 +45,7 @@ pub fn cut_continuity(piece: &PieceParam, group: &Group, tile_mm: f64) -> CutCon
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kurbo::Point;
+    use unseam_geom::Point;
     use unseam_wallpaper::GroupName;
 
     fn two_triangles(uv2: [Point; 3]) -> PieceParam {

@@ -24,7 +24,7 @@ pub fn boundary_fidelity(piece: &Piece, param: &PieceParam, boundary: &MeshBound
             }
         }
     }
-    let boxes: Vec<kurbo::Rect> = curves.iter().map(ArcCurve::bounding_box).collect();
+    let boxes: Vec<unseam_geom::Rect> = curves.iter().map(ArcCurve::bounding_box).collect();
     let mut mesh_to_curve: f64 = 0.0;
     for &[a, b] in boundary.segments() {
         for p in [a, a.midpoint(b)] {

@@ -6,7 +6,7 @@
 //! (A hand-written grid, because the metrics must not reuse the method's or the mesher's
 //! spatial structures — independence — and a grid is twenty lines; no kd-tree crate is needed.)
 
-use kurbo::{Point, Rect};
+use unseam_geom::{Point, Rect};
 
 /// Items binned by the cells of a uniform grid.
 #[derive(Debug, Clone)]

@@ -13,8 +13,8 @@
 
 use crate::boundary::MeshBoundary;
 use crate::grid::Grid;
-use kurbo::{Point, Rect};
 use unseam_geom::Linear2;
+use unseam_geom::{Point, Rect};
 use unseam_param::PieceParam;
 
 /// A located point.

@@ -37,9 +37,9 @@
 
 use crate::arclen::ArcCurve;
 use crate::boundary::MeshBoundary;
-use kurbo::Point;
 use unseam_garment::{Garment, Seam};
 use unseam_geom::Linear2;
+use unseam_geom::Point;
 use unseam_param::PieceParam;
 use unseam_wallpaper::Group;
 
@@ -78,7 +78,7 @@ fn linear(g: &unseam_wallpaper::Isometry) -> Linear2 {
     Linear2 { col_x: g.col_x(), col_y: g.col_y() }
 }
 
-fn frobenius(c0: kurbo::Vec2, c1: kurbo::Vec2) -> f64 {
+fn frobenius(c0: unseam_geom::Vec2, c1: unseam_geom::Vec2) -> f64 {
     (c0.hypot2() + c1.hypot2()).sqrt()
 }
 
@@ -138,8 +138,9 @@ pub fn measure_seam(
         };
         // A side whose map is degenerate here (a collapsed patch: its print is a smear with no
         // orientation) cannot show a fold.
-        let flat =
-            |t: kurbo::Vec2, n: kurbo::Vec2| t.cross(n).abs() <= 1e-9 * t.hypot() * n.hypot();
+        let flat = |t: unseam_geom::Vec2, n: unseam_geom::Vec2| {
+            t.cross(n).abs() <= 1e-9 * t.hypot() * n.hypot()
+        };
         let judged = !flat(a_t, a_n) && !flat(b_t, b_n);
         let folds = |g: &unseam_wallpaper::Isometry| {
             let bn = linear(g).apply(b_n);

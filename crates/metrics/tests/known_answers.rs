@@ -2,8 +2,8 @@
 //! has a value that follows from its construction, not from running the code.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use kurbo::{CubicBez, Line, Point, Vec2};
 use unseam_garment::{Curve, Garment, Piece, Seam, Segment, SegmentRef};
+use unseam_geom::{CubicBez, Line, Point, Vec2};
 use unseam_metrics::{Metrics, RunInfo, evaluate, report_files};
 use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
@@ -195,8 +195,8 @@ fn coverage_of_a_half_disc_is_the_inscribed_polygon_ratio() {
         let th = std::f64::consts::PI * i as f64 / n as f64;
         let c = if i < n / 2 { q1 } else { q2 };
         let target = Point::new(r * th.cos(), r * th.sin());
-        let t = kurbo::ParamCurveNearest::nearest(&c, target, 1e-12).t;
-        vertices.push(kurbo::ParamCurve::eval(&c, t));
+        let t = unseam_geom::ParamCurveNearest::nearest(&c, target, 1e-12).t;
+        vertices.push(unseam_geom::ParamCurve::eval(&c, t));
     }
     let m = vertices.len();
     let triangles: Vec<[u32; 3]> =

@@ -2,7 +2,7 @@
 //! [`PieceParam`](crate::PieceParam) cannot be built — each variant names the broken invariant,
 //! the piece and the triangle or vertex.
 
-use kurbo::Vec2;
+use unseam_geom::Vec2;
 
 /// A broken invariant of the parameterization.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

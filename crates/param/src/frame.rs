@@ -10,7 +10,7 @@
 //! the drape (which reads the images back as textures) recomputes it from the garment and the
 //! run's settings, so it lives with the parameterization that both of them consume.
 
-use kurbo::Point;
+use unseam_geom::Point;
 
 /// Millimetres per inch.
 pub const MM_PER_INCH: f64 = 25.4;

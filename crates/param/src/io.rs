@@ -3,9 +3,9 @@
 //! the broken invariant named.
 
 use crate::{MethodName, ParamError, Parameterization, PieceParam};
-use kurbo::{Point, Vec2};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use unseam_geom::{Point, Vec2};
 
 /// Why a parameterization file could not be read.
 #[derive(Debug, thiserror::Error)]

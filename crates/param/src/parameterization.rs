@@ -5,9 +5,9 @@
 use crate::error::ParamError;
 use crate::method_name::MethodName;
 use crate::topology::{Side, Topology};
-use kurbo::{Point, Vec2};
 use std::sync::OnceLock;
 use unseam_geom::{Linear2, Orientation, orient2d};
+use unseam_geom::{Point, Vec2};
 use unseam_wallpaper::{Group, GroupName, LatticeParams};
 
 /// One piece's mesh with per-corner pattern points.

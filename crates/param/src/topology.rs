@@ -23,8 +23,8 @@
 //! Cost: O(n log n) for n triangles (one sort of the 3n sides, one hash map each for welding and
 //! loop linking).
 
-use kurbo::Point;
 use std::collections::HashMap;
+use unseam_geom::Point;
 
 /// Side `corner → corner + 1 (mod 3)` of triangle `triangle`, directed as in the triangle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -230,7 +230,7 @@ fn trace_loops(next: &[u32]) -> Vec<Vec<u32>> {
 #[cfg(test)]
 mod tests {
     use crate::PieceParam;
-    use kurbo::Point;
+    use unseam_geom::Point;
 
     fn piece(vertices: Vec<Point>, triangles: Vec<[u32; 3]>) -> PieceParam {
         let uv = triangles.iter().map(|t| t.map(|i| vertices[i as usize])).collect();

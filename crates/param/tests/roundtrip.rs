@@ -2,7 +2,7 @@
 //! file's lattice.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use kurbo::{Point, Vec2};
+use unseam_geom::{Point, Vec2};
 use unseam_param::{
     MethodName, Parameterization, PieceParam, read_parameterization, write_parameterization_json,
 };

@@ -23,8 +23,8 @@
 //! nearest edge (same candidates, same arithmetic, same tie rule).
 
 use crate::uv_map::RasterTriangle;
-use kurbo::{Point, Vec2};
 use unseam_geom::{Affine, AffineColumns};
+use unseam_geom::{Point, Vec2};
 use unseam_param::{PieceFrame, PieceParam, Side};
 
 const NONE: u32 = u32::MAX;

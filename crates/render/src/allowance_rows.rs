@@ -20,8 +20,8 @@
 //! tshirt piece).
 
 use crate::allowance::BoundaryEdges;
-use kurbo::Point;
 use unseam_canvas::{ceil_i64, floor_i64};
+use unseam_geom::Point;
 
 /// No edge within the reach (or the pixel is covered by a triangle).
 pub(crate) const NONE: u32 = u32::MAX;

@@ -222,10 +222,9 @@ pub fn garment_glb(pieces: &[GlbPiece]) -> Vec<u8> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::frame::PieceFrame;
     use crate::layout::Placed;
-    use kurbo::Point;
-    use unseam_param::PieceParam;
+    use unseam_geom::Point;
+    use unseam_param::{PieceFrame, PieceParam};
 
     fn png_2x2() -> Vec<u8> {
         let rgba = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255], [9, 9, 9, 255]];
@@ -238,7 +237,7 @@ mod tests {
             [(0.0, 0.0), (100.0, 0.0), (100.0, 50.0), (0.0, 50.0)].map(|(x, y)| Point::new(x, y));
         let triangles = vec![[0, 1, 2], [0, 2, 3]];
         let uv = triangles.iter().map(|t: &[u32; 3]| t.map(|i| v[i as usize])).collect();
-        let mesh = PieceParam { name: "front".into(), vertices: v.to_vec(), triangles, uv };
+        let mesh = PieceParam::new("front", v.to_vec(), triangles, uv).expect("piece");
         let (frame, _, _) = PieceFrame::around(v[0], v[2], 10.0, 25.4);
         let placed = Placed {
             piece: "front".into(),

@@ -9,12 +9,12 @@
 //! the cut line.
 
 use crate::prepared::PreparedPiece;
-use kurbo::{Point, Vec2};
 use tiny_skia::{
     FillRule, Paint, Path, PathBuilder, PixmapMut, Rect, Stroke, StrokeDash, Transform,
 };
 use unseam_canvas::FONT_5X7;
 use unseam_garment::Garment;
+use unseam_geom::{Point, Vec2};
 
 /// Which marks to draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

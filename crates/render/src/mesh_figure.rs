@@ -8,10 +8,10 @@
 //! the output is deterministic. y is up in pattern space and down in the images.
 
 use crate::error::RenderError;
-use kurbo::Point;
 use std::fmt::Write;
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
 use unseam_canvas::FONT_5X7;
+use unseam_geom::Point;
 
 /// Largest PNG side the figure will draw (pixels).
 pub const MAX_FIGURE_SIDE_PX: u32 = 16_384;
@@ -142,7 +142,7 @@ fn label_anchor(p: &FigurePiece, side: &SeamSide, inset: f64) -> Option<Point> {
         return Some(centre);
     }
     // The inside of a counter-clockwise loop is on the left of the direction of travel.
-    let left = kurbo::Vec2::new(-t.y, t.x) / len;
+    let left = unseam_geom::Vec2::new(-t.y, t.x) / len;
     Some(centre + left * inset)
 }
 

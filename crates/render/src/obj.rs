@@ -24,7 +24,7 @@ pub struct ExportPiece<'a> {
 }
 
 /// Position (m) of a piece vertex given in mm, laid out as on the fabric.
-pub fn world_m(piece: &ExportPiece, p: kurbo::Point) -> [f64; 3] {
+pub fn world_m(piece: &ExportPiece, p: unseam_geom::Point) -> [f64; 3] {
     let q = piece.frame.to_px(p);
     let x_mm = piece.placed.x_mm + q.x / piece.frame.px_per_mm;
     let y_mm = -(piece.placed.y_mm + q.y / piece.frame.px_per_mm);

@@ -14,7 +14,7 @@
 use crate::allowance::BoundaryEdges;
 use crate::error::RenderError;
 use crate::uv_map::{RasterTriangle, triangle_map};
-use kurbo::Point;
+use unseam_geom::Point;
 use unseam_param::{PieceFrame, PieceParam};
 
 /// Largest piece image side accepted, in pixels (PNG allows 2³¹; beyond this a print is surely a

@@ -28,9 +28,9 @@ use crate::error::RenderError;
 use crate::marks::PieceMarks;
 use crate::prepared::PreparedPiece;
 use crate::uv_map::RasterTriangle;
-use kurbo::Point;
 use rayon::prelude::*;
 use unseam_canvas::{ceil_i64, floor_i64};
+use unseam_geom::Point;
 use unseam_geom::{Affine, AffineColumns, Orientation, orient2d};
 use unseam_wallpaper::Tile;
 

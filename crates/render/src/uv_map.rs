@@ -7,7 +7,7 @@
 //! the triangles ([`crate::prepared`]) and the seam allowance's edge extensions
 //! ([`crate::allowance`]) are such maps.
 
-use kurbo::Point;
+use unseam_geom::Point;
 use unseam_geom::{Affine, AffineColumns};
 
 /// The pixel → pattern map interpolating pattern points `uv` at pixel corners `c` (columns: the

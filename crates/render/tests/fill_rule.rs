@@ -1,7 +1,7 @@
 //! The fill rule: every pixel centre inside a mesh is covered by exactly one triangle, even where
 //! edges and vertices fall exactly on pixel centres; on the real tshirt too.
 
-use kurbo::Point;
+use unseam_geom::Point;
 use unseam_param::PieceParam;
 use unseam_render::{RasterOptions, coverage_counts, prepare_piece, prepare_pieces};
 

@@ -16,7 +16,7 @@
 
 use crate::linear_to_srgb;
 use crate::{Group, GroupName, LatticeParams, Tile};
-use kurbo::Point;
+use unseam_geom::Point;
 
 /// Pass threshold: RMS sRGB8 difference under every generator below 1 % of full scale.
 pub const THRESHOLD: f64 = 0.01;

@@ -23,8 +23,8 @@
 use crate::Isometry;
 use crate::lattice::Lattice;
 use crate::name::{GroupName, LatticeKind};
-use kurbo::{Point, Vec2};
 use std::f64::consts::PI;
+use unseam_geom::{Point, Vec2};
 
 /// The shape of a lattice, for the groups whose lattice has a free parameter.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -12,8 +12,8 @@
 //! Composition, inverse, and a classification (translation, rotation about a centre, mirror about
 //! a line, glide) used to name the generators of a group in reports.
 
-use kurbo::{Affine, Point, Vec2};
 use unseam_geom::AffineColumns;
+use unseam_geom::{Affine, Point, Vec2};
 
 /// Largest deviation of LᵀL from the identity accepted by [`Isometry::from_affine`].
 pub const ORTHOGONAL_TOL: f64 = 1e-9;

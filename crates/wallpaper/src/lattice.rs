@@ -6,7 +6,7 @@
 //! vector at distance r₀, and the disc of radius r₀ around the target is then enumerated row by
 //! row (rows j·h, then an interval of i), which always contains the true closest vector.
 
-use kurbo::Vec2;
+use unseam_geom::Vec2;
 
 /// A lattice {i·e₁ + j·e₂} with e₁ = (1, 0) and e₂ = (s, h), h > 0.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -9,10 +9,10 @@
 //! for a seed (ChaCha8).
 
 use crate::Group;
-use kurbo::{Point, Vec2};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
+use unseam_geom::{Point, Vec2};
 
 type Rgb = [f64; 3];
 

@@ -19,7 +19,7 @@
 
 use crate::color;
 use crate::level::Level;
-use kurbo::{Point, Vec2};
+use unseam_geom::{Point, Vec2};
 
 /// Blend weights below this use the finer level alone.
 const MIN_BLEND: f32 = 1e-4;

@@ -10,9 +10,9 @@
 
 use crate::sampler::{self, MipChain};
 use crate::{Group, GroupName, motif};
-use kurbo::{Point, Vec2};
 use std::path::Path;
 use std::sync::Arc;
+use unseam_geom::{Point, Vec2};
 
 /// Largest accepted image side, in pixels.
 pub const MAX_SIDE_PX: u32 = 16384;

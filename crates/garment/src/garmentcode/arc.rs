@@ -12,7 +12,7 @@
 //! within [`ARC_TOLERANCE_MM`]; equal angles mean equal arclength, so the cut points are at equal
 //! normalised arclength of both the arc and its approximation.
 
-use kurbo::{CubicBez, ParamCurve, Point, Vec2};
+use unseam_geom::{CubicBez, ParamCurve, Point, Vec2};
 
 /// Largest distance (mm) between an arc and its cubic approximation.
 pub const ARC_TOLERANCE_MM: f64 = 0.01;

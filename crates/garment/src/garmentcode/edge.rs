@@ -15,7 +15,7 @@
 use super::arc::CircleArc;
 use crate::Curve;
 use crate::segment::ARCLEN_ACCURACY_MM;
-use kurbo::{CubicBez, Line, ParamCurve, ParamCurveArclen, Point, Vec2};
+use unseam_geom::{CubicBez, Line, ParamCurve, ParamCurveArclen, Point, Vec2};
 
 /// An edge's geometry in mm.
 #[derive(Debug, Clone, Copy, PartialEq)]

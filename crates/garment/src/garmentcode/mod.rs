@@ -32,11 +32,11 @@ use crate::load::{Loaded, finish};
 use crate::names::quoted_list;
 use crate::{Garment, Piece, Placement, Seam, Segment, SegmentRef};
 use edge::{quadratic_to_cubic, rel_to_abs};
-use kurbo::{Affine, CubicBez, Line, Point};
 use schema::{GcEdge, GcFile};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::Path;
+use unseam_geom::{Affine, CubicBez, Line, Point};
 
 /// One side of a stitch: (panel index in name order, edge index).
 type EdgeKey = (usize, usize);

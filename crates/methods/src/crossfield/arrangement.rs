@@ -11,9 +11,9 @@
 //! each edge appears in exactly two half-edges (2e: first → last point, 2e+1: reverse); the
 //! bounded faces are counter-clockwise and tile the piece.
 
-use kurbo::{Point, Vec2};
 use std::collections::BTreeMap;
 use unseam_geom::segments_cross;
+use unseam_geom::{Point, Vec2};
 
 /// A vertex of the subdivision.
 #[derive(Debug, Clone, Copy, PartialEq)]

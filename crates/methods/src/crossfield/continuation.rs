@@ -14,8 +14,8 @@
 //! with equal normalised arclength (up to 1e-12).
 
 use super::piece_field::{StreamEnd, Streamline};
-use kurbo::{Point, Vec2};
 use unseam_garment::{ARCLEN_ACCURACY_MM, Garment, Seam, SegmentRef};
+use unseam_geom::{Point, Vec2};
 
 /// Why a streamline exists.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -12,9 +12,9 @@
 
 use super::error::CrossfieldError;
 use super::piece_field::Corner;
-use kurbo::Vec2;
 use std::f64::consts::FRAC_PI_2;
 use unseam_garment::{Curve, Piece};
+use unseam_geom::Vec2;
 
 /// A turn within this many degrees of 45° + k·90° is flagged as a fragile tie.
 pub const TIE_DEG: f64 = 10.0;
@@ -105,8 +105,8 @@ pub fn piece_corners(piece: &Piece) -> Result<Vec<Corner>, CrossfieldError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kurbo::{Line, Point};
     use unseam_garment::Segment;
+    use unseam_geom::{Line, Point};
 
     fn square() -> Piece {
         let p = [(0.0, 0.0), (100.0, 0.0), (100.0, 50.0), (0.0, 50.0)].map(Point::from);

@@ -57,10 +57,10 @@ use faer::Mat;
 use faer::Side;
 use faer::linalg::solvers::Solve;
 use faer::sparse::{SparseColMat, Triplet};
-use kurbo::Vec2;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 use unseam_garment::{ARCLEN_ACCURACY_MM, Garment};
+use unseam_geom::Vec2;
 use unseam_mesh::{HarmonicSolver, MeshOptions, PieceMesh, mesh_garment};
 
 /// MBO/Ginzburg–Landau: ε in units of the field spacing (τ = ε²).

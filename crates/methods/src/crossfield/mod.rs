@@ -166,7 +166,7 @@ pub fn crossfield(
     timings.push(("field", t0.elapsed().as_secs_f64()));
     let t0 = Instant::now();
     let mut lines = initial_lines(g, &fields);
-    let tracer = |piece: usize, p: kurbo::Point, start: StreamEnd, dir: kurbo::Vec2| {
+    let tracer = |piece: usize, p: unseam_geom::Point, start: StreamEnd, dir: unseam_geom::Vec2| {
         separatrix::trace_streamline(g, piece, &fields[piece], p, start, dir)
     };
     let alignment = align_across_seams(g, &mut lines, &tracer, opts.snap_mm, opts.max_rounds);
@@ -504,7 +504,7 @@ fn mirror_sides(g: &Garment, group: GroupName) -> (Vec<bool>, Vec<String>) {
 fn mirror_piece(
     p: &unseam_param::PieceParam,
 ) -> Result<unseam_param::PieceParam, unseam_param::ParamError> {
-    let f = |q: kurbo::Point| kurbo::Point::new(-q.x, q.y);
+    let f = |q: unseam_geom::Point| unseam_geom::Point::new(-q.x, q.y);
     p.clone().with_uv(p.uv().iter().map(|t| t.map(f)).collect())
 }
 

@@ -22,8 +22,8 @@
 use super::arrangement::{Arrangement, EdgeKind};
 use super::line_groups::{PieceLayout, Sizes, edge_length};
 use super::patches::Patch;
-use kurbo::Point;
 use unseam_garment::{ARCLEN_ACCURACY_MM, Piece};
+use unseam_geom::Point;
 use unseam_mesh::{HarmonicSolver, MeshOptions, triangulate_polygon};
 use unseam_param::PieceParam;
 

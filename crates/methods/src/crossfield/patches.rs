@@ -45,7 +45,7 @@ pub struct NotQuad {
     /// A point inside it near its first vertex, mm (for messages and pictures; serialised as
     /// `[x, y]`).
     #[serde(serialize_with = "crate::serde_point::xy")]
-    pub at: kurbo::Point,
+    pub at: unseam_geom::Point,
 }
 
 /// Number of corners at the vertex between half-edges `h_in` (arriving) and `h_out` (leaving).

@@ -8,7 +8,7 @@
 //! [`StreamEnd::Singularity`]/[`StreamEnd::Corner`] index is valid; a streamline's first and last
 //! points are exactly its ends' positions (a boundary end lies on the exact curve).
 
-use kurbo::{Point, Vec2};
+use unseam_geom::{Point, Vec2};
 use unseam_mesh::BoundaryVertex;
 
 /// A cross field on one piece's triangle mesh, in the power representation: at each vertex the

@@ -33,9 +33,9 @@
 
 use super::piece_field::{PieceCrossField, PieceField, StreamEnd, Streamline};
 use super::singularity::separatrix_directions;
-use kurbo::{ParamCurveNearest, Point, Vec2};
 use std::f64::consts::PI;
 use unseam_garment::{ARCLEN_ACCURACY_MM, Curve, Garment, Piece};
+use unseam_geom::{ParamCurveNearest, Point, Vec2};
 
 /// Heun step, in units of the field mesh's mean boundary edge length.
 pub const STEP_FRACTION: f64 = 0.05;

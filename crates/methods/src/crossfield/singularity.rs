@@ -21,8 +21,8 @@
 //! (Poincaré–Hopf on a disk), checked on every piece of the GarmentCode garments by the tests.
 
 use super::piece_field::{Corner, PieceField, Singularity};
-use kurbo::{Point, Vec2};
 use std::f64::consts::PI;
+use unseam_geom::{Point, Vec2};
 
 /// Samples of [0, 2π) used to bracket the roots of eq. 6.7.
 pub const DIRECTION_SAMPLES: usize = 7200;

@@ -13,7 +13,7 @@
 //! Other boundaries keep their rigidly placed shape plus the displacement of their end corners,
 //! interpolated linearly in normalised arclength (errata: divide by edges, not vertices).
 
-use kurbo::{Point, Vec2};
+use unseam_geom::{Point, Vec2};
 
 /// How seam curves are shaped in pattern space.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]

@@ -12,7 +12,7 @@ use super::corners::CornerTable;
 use super::start::{Start, UsedSeam};
 use super::transfer::Transfer;
 use super::translation::CornerPlacement;
-use kurbo::Point;
+use unseam_geom::Point;
 
 /// A seam sample's two sides: (piece a, boundary index on a, piece b, boundary index on b).
 pub(crate) type Twin = (usize, usize, usize, usize);

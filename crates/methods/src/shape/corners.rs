@@ -8,9 +8,9 @@
 use super::start::{Start, UsedSeam, rotate};
 use super::transfer::Transfer;
 use super::translation::{CornerPlacement, SeamLink};
-use kurbo::{Point, Vec2};
 use std::f64::consts::{FRAC_PI_2, PI};
 use unseam_garment::Garment;
+use unseam_geom::{Point, Vec2};
 use unseam_wallpaper::{Group, GroupName};
 
 /// Every piece corner (the start of each of its segments), rotated, numbered piece by piece.

@@ -6,8 +6,8 @@ use super::harmonic::vertex_uv;
 use super::quality;
 use super::roles::Roles;
 use super::untangle::{UntanglePiece, UntangleRound, untangle};
-use kurbo::Point;
 use std::time::Instant;
+use unseam_geom::Point;
 use unseam_mesh::GarmentMesh;
 
 /// The counts before and after untangling, and the final pattern points.

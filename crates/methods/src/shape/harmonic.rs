@@ -19,7 +19,7 @@
 
 use super::transfer::Transfer;
 use faer::sparse::linalg::solvers::SymbolicLlt;
-use kurbo::{Affine, Point, Vec2};
+use unseam_geom::{Affine, Point, Vec2};
 use unseam_mesh::{
     Components, DirichletSolver, EdgeWeights, PieceMesh, PiecePart, Role as SolverRole,
     cotan_laplacian,

@@ -61,11 +61,11 @@ pub use untangle::{UntanglePiece, UntangleRound, untangle};
 
 use crate::warning::MethodWarning;
 use folds::Untangled;
-use kurbo::Point;
 use roles::Roles;
 use start::Start;
 use std::time::Instant;
 use unseam_garment::Garment;
+use unseam_geom::Point;
 use unseam_mesh::{GarmentMesh, mesh_garment};
 use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};

@@ -3,7 +3,7 @@
 //! piece corners whose turn changes sign between the garment and pattern space (a convex corner
 //! turned concave, or the reverse) — the seed of most folds near corners.
 
-use kurbo::Point;
+use unseam_geom::Point;
 use unseam_geom::{Orientation, orient2d};
 use unseam_mesh::PieceMesh;
 

@@ -10,7 +10,7 @@ use super::rotation::{RotationEdge, RotationSync};
 use super::translation::{CornerPlacement, SeamLink};
 use super::untangle::UntangleRound;
 use crate::warning::SeamBreak;
-use kurbo::Point;
+use unseam_geom::Point;
 use unseam_param::Parameterization;
 
 /// A seam the method could not make continuous, and why.

@@ -7,8 +7,8 @@ use super::error::ShapeError;
 use super::report::UnmatchedSeam;
 use super::rotation::RotationEdge;
 use crate::warning::SeamBreak;
-use kurbo::{Point, Vec2};
 use unseam_garment::{Garment, Seam};
+use unseam_geom::{Point, Vec2};
 use unseam_mesh::{GarmentMesh, PieceMesh};
 use unseam_wallpaper::{Group, GroupName};
 

@@ -9,7 +9,7 @@
 //! t ∈ (½, ½) + ℤ² (its mirrors miss the 4-fold centres). The linear part is exact (entries 0, ±1),
 //! so composing transfers accumulates no rounding.
 
-use kurbo::{Point, Vec2};
+use unseam_geom::{Point, Vec2};
 
 /// x ↦ R^k (M^reflect x) + translation.
 #[derive(Debug, Clone, Copy, PartialEq)]

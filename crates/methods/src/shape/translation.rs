@@ -22,9 +22,9 @@ use super::lattice_search::{SearchBudget, Solver};
 use super::least_squares::{Row, solve_mixed};
 use super::rotation::cycle_edges;
 use super::transfer::Transfer;
-use kurbo::{Point, Vec2};
 use std::collections::VecDeque;
 use std::time::Instant;
+use unseam_geom::{Point, Vec2};
 
 /// Weight of a constraint row relative to a corner-displacement row.
 pub const CONSTRAINT_WEIGHT: f64 = 1e6;

@@ -24,10 +24,10 @@
 use super::harmonic::{Role, vertex_uv};
 use super::lbfgs::{LbfgsOptions, minimize};
 use super::quality::folded_triangles;
-use kurbo::{Point, Vec2};
 use rayon::prelude::*;
 use std::collections::VecDeque;
 use std::time::Instant;
+use unseam_geom::{Point, Vec2};
 use unseam_mesh::PieceMesh;
 
 /// Weight θ of the area term. Equal weights: with free (natural) hems the shape term alone would

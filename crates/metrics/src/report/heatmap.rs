@@ -24,9 +24,9 @@ pub fn heat_map(piece: &PieceParam, tris: &[TriangleDistortion]) -> Canvas {
     };
     let (lo, hi) = (fold(f64::min, f64::INFINITY), fold(f64::max, f64::NEG_INFINITY));
     let (lo, hi) = if lo.0.is_finite() && hi.0.is_finite() {
-        (kurbo::Point::new(lo.0, lo.1), kurbo::Point::new(hi.0, hi.1))
+        (unseam_geom::Point::new(lo.0, lo.1), unseam_geom::Point::new(hi.0, hi.1))
     } else {
-        (kurbo::Point::ZERO, kurbo::Point::new(1.0, 1.0))
+        (unseam_geom::Point::ZERO, unseam_geom::Point::new(1.0, 1.0))
     };
     let size = (hi.x - lo.x).max(hi.y - lo.y).max(1e-6);
     let px_per_mm = (900.0 / size).min(2.0);
@@ -35,8 +35,9 @@ pub fn heat_map(piece: &PieceParam, tris: &[TriangleDistortion]) -> Canvas {
     let w = (((hi.x - lo.x) * px_per_mm + 2.0 * margin).ceil() as u32).max(320);
     let h = ((hi.y - lo.y) * px_per_mm + 2.0 * margin).ceil() as u32 + legend_h;
     let mut canvas = Canvas::new(w, h, [255, 255, 255, 255]);
-    let to_px =
-        |p: kurbo::Point| (margin + (p.x - lo.x) * px_per_mm, margin + (hi.y - p.y) * px_per_mm);
+    let to_px = |p: unseam_geom::Point| {
+        (margin + (p.x - lo.x) * px_per_mm, margin + (hi.y - p.y) * px_per_mm)
+    };
     let (_, _, majority) = count_flips(tris);
     for (t, d) in tris.iter().enumerate() {
         let flipped = match d.orientation {
