@@ -62,7 +62,18 @@ pub fn run(args: Args) -> Result<ExitCode> {
             format!("cannot check {}: the run folder needs its garment", dir.display())
         })?
         .garment;
-    let param = read_parameterization(&dir.join("parameterization.json"))?;
+    let param = match read_parameterization(&dir.join("parameterization.json"))? {
+        Ok(p) => p,
+        // Valid JSON whose content breaks an invariant (a flipped triangle, an index out of
+        // range): the file was tampered with, not cut off — exit 1 like every other tampering.
+        Err(broken) => {
+            failures.push(broken);
+            for f in &failures {
+                println!("FAIL: {f}");
+            }
+            return Ok(ExitCode::from(1));
+        }
+    };
     let (dpi, job_failures) = job_dpi(dir, &param)?;
     failures.extend(job_failures);
     let group = param.group().map_err(|e| {
@@ -129,9 +140,12 @@ fn verify_manifest(dir: &Path) -> Result<Vec<String>> {
 
 /// `parameterization.json`, with a JSON syntax error (a `NaN`, a truncated file) located by
 /// field.
-fn read_parameterization(path: &Path) -> Result<Parameterization> {
+/// The outer Err is a malformed file (exit 2); the inner Err names a broken invariant of a
+/// well-formed file (a tampered one: exit 1).
+fn read_parameterization(path: &Path) -> Result<Result<Parameterization, String>> {
     match unseam_param::read_parameterization(path) {
-        Ok(p) => Ok(p),
+        Ok(p) => Ok(Ok(p)),
+        Err(e @ ParamIoError::Invalid { .. }) => Ok(Err(e.to_string())),
         Err(ParamIoError::Json { path: name, line, column, message }) => {
             let text = std::fs::read_to_string(path).unwrap_or_default();
             let field = unseam_io::json_path_at(&text, line, column);

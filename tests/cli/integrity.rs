@@ -151,7 +151,13 @@ fn every_tampering_of_the_parameterization_fails_check_naming_it() {
             }
         }
     });
-    assert_check(&flipped, 1, &[&format!("FAIL: piece '{first}': 1 triangle(s) clockwise")]);
+    // The parameterization's own constructor refuses a clockwise triangle on reading; check
+    // reports that as tampering (exit 1), naming the piece and triangle.
+    assert_check(
+        &flipped,
+        1,
+        &["FAIL: ", &format!("piece '{first}': triangle 0 is clockwise in mm")],
+    );
 
     let tiny = tampered(&good, "tile", |v| v["tile_mm"] = 1e-9.into());
     assert_check(&tiny, 1, &["FAIL: tile_mm 0.000000001: only", "not of one run"]);

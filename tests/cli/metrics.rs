@@ -16,7 +16,7 @@ fn naive_run_folder(name: &str, test: &str) -> (PathBuf, Vec<String>, Vec<String
     let mesh = unseam_mesh::mesh_garment(&garment, &unseam_mesh::MeshOptions::default())
         .unwrap_or_else(|e| panic!("{name}: {e}"));
     let group = Group::new(GroupName::P6m);
-    let param = unseam_methods::stages::naive(&garment, &mesh, &group, TILE_MM).unwrap();
+    let param = unseam_methods::stages::naive(&garment, &mesh, &group, TILE_MM).expect("naive");
     let dir = temp_dir(&format!("{test}-{name}"));
     let write = |p: &Path, text: String| {
         std::fs::write(p, text).unwrap_or_else(|e| panic!("{}: {e}", p.display()))

@@ -247,6 +247,9 @@ fn edge_term(asm: &mut Assembly, components: Components, w: f64, ri: Role, rj: R
         Components::Separate => 1,
         Components::Joint => 2,
     };
+    // a and b index the block's columns in both of its rows (dk[0][a], dk[1][a]) and the global
+    // matrix position (dim·k + a): a plain range reads better than zipped iterators here.
+    #[allow(clippy::needless_range_loop)]
     for &(k, dk) in &blocks {
         for &(l, dl) in &blocks {
             for a in 0..dim {

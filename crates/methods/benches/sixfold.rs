@@ -23,7 +23,7 @@ fn tshirt(c: &mut Criterion) {
             b.iter(|| {
                 let print = Print { group: group.clone(), tile_mm: tile };
                 let r = Method::Sixfold.run(black_box(&garment), &print, &Options::default());
-                black_box(r.map(|o| o.parameterization.pieces.len()).unwrap_or(0))
+                black_box(r.map(|o| o.parameterization.pieces().len()).unwrap_or(0))
             })
         });
     }

@@ -221,7 +221,7 @@ fn must_show_table() {
         let sh = shape(&g, &grp, TILE_MM, &ShapeOptions::default()).expect("shape");
         let sh = evaluate(&g, &sh.parameterization, &grp);
         let mesh = mesh_garment(&g, &MeshOptions::default()).expect("mesh");
-        let nv = evaluate(&g, &naive(&g, &mesh, &grp, TILE_MM).unwrap(), &grp);
+        let nv = evaluate(&g, &naive(&g, &mesh, &grp, TILE_MM).expect("naive"), &grp);
         rows.push(format!(
             "| {name} | {:.4} / {:.4} / {:.1} | {:.3} / {:.3} / {:.3} | {:.3} / {:.3} / {:.3} | {:.1}–{:.1} (thesis rule {:.1}–{:.1}) | {:?} |",
             cf.overall.c0_max_mm,

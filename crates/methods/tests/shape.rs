@@ -123,7 +123,7 @@ fn measurement_table() {
                         continue;
                     }
                 };
-                let naive = naive(&g, &mesh, &grp, tile).unwrap();
+                let naive = naive(&g, &mesh, &grp, tile).expect("naive");
                 let (ct, cf, cn) = (
                     cell(&g, &t.parameterization, &grp),
                     cell(&g, &f.parameterization, &grp),

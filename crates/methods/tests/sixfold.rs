@@ -98,7 +98,7 @@ fn naive_row(name: &str, group: GroupName, tile_mm: f64) -> String {
         Ok(m) => m,
         Err(e) => panic!("{name}: {e}"),
     };
-    let p = naive(&g, &mesh, &group, tile_mm).unwrap();
+    let p = naive(&g, &mesh, &group, tile_mm).expect("naive");
     let m = evaluate(&g, &p, &group);
     let o = &m.overall;
     format!(

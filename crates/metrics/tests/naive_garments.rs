@@ -18,7 +18,7 @@ fn naive_metrics(name: &str, group: GroupName) -> Metrics {
     let mesh = unseam_mesh::mesh_garment(&garment, &unseam_mesh::MeshOptions::default())
         .unwrap_or_else(|e| panic!("{name}: {e}"));
     let group = Group::new(group);
-    let param = unseam_methods::stages::naive(&garment, &mesh, &group, TILE_MM).unwrap();
+    let param = unseam_methods::stages::naive(&garment, &mesh, &group, TILE_MM).expect("naive");
     evaluate(&garment, &param, &group)
 }
 
@@ -82,7 +82,7 @@ fn report_pictures_of_the_tshirt_do_not_depend_on_the_thread_count() {
     let mesh = unseam_mesh::mesh_garment(&garment, &unseam_mesh::MeshOptions::default())
         .unwrap_or_else(|e| panic!("tshirt: {e}"));
     let group = Group::new(GroupName::P6m);
-    let param = unseam_methods::stages::naive(&garment, &mesh, &group, TILE_MM).unwrap();
+    let param = unseam_methods::stages::naive(&garment, &mesh, &group, TILE_MM).expect("naive");
     let m = evaluate(&garment, &param, &group);
     let tile = unseam_wallpaper::Tile::builtin("builtin:p6m").unwrap();
     let run = unseam_metrics::RunInfo::default();

@@ -52,12 +52,12 @@ pub enum ParamIoError {
         message: String,
     },
     /// Valid JSON whose content breaks an invariant of the parameterization.
-    #[error("{path}: {source}")]
+    #[error("{path}: {problem}")]
     Invalid {
         /// File.
         path: String,
-        /// The broken invariant.
-        source: ParamError,
+        /// The broken invariant (in the message, so not repeated as a source).
+        problem: ParamError,
     },
 }
 
@@ -134,7 +134,7 @@ pub fn read_parameterization(path: &Path) -> Result<Parameterization, ParamIoErr
         .parse()
         .map_err(|message| ParamIoError::Group { path: name.clone(), message })?;
     from_form(form.method, group, form.lattice, form.tile_mm, form.pieces)
-        .map_err(|source| ParamIoError::Invalid { path: name, source })
+        .map_err(|problem| ParamIoError::Invalid { path: name, problem })
 }
 
 /// Build the parameterization of a file's fields through the checking constructors.

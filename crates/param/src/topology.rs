@@ -293,7 +293,7 @@ mod tests {
         };
         let mut found: Vec<(usize, f64)> =
             loops.iter().map(|l| (l.len(), signed_area(l))).collect();
-        found.sort_by(|a, b| a.0.cmp(&b.0));
+        found.sort_by_key(|a| a.0);
         assert_eq!(found, vec![(4, -1.0), (12, 9.0)]);
         // Every triangle side is a boundary edge or one side of an interior edge.
         assert_eq!(topo.boundary().len() + 2 * topo.interior().len(), 3 * pc.triangles().len());

@@ -212,7 +212,7 @@ pub fn garment_glb(pieces: &[GlbPiece]) -> Vec<u8> {
             .collect();
         let position = w.vec3(&positions, true);
         let texcoord = Some(w.vec2(&uv));
-        let indices = w.indices(&p.mesh.triangles());
+        let indices = w.indices(p.mesh.triangles());
         let material = w.textured_material(p.file_stem, gp.png);
         w.node(p.file_stem, Attributes { position, normal: None, texcoord, indices }, material);
     }

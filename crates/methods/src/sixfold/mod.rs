@@ -129,7 +129,7 @@ pub fn sixfold(
                 // Smoothing and the boundary row move triangle sizes: calibrate on the output too.
                 // On pieces a few tiles wide the scale jumps with the spacing (whole rows of the
                 // lattice appear or vanish), so the step is damped and the best round is kept.
-                let scale = output_median_scale(&result.parameterization.pieces(), tile_mm);
+                let scale = output_median_scale(result.parameterization.pieces(), tile_mm);
                 let error = (scale - 1.0).abs();
                 if best.as_ref().is_none_or(|(e, ..)| error < *e) {
                     best = Some((error, result, mesh.pieces, mesh_opts));
@@ -190,8 +190,7 @@ fn fit_pieces(
         return Ok(result);
     };
     let fitted = sixfold_on_mesh(garment, &pieces, group, tile_mm, opts)?;
-    let fitted_error =
-        (output_median_scale(&fitted.parameterization.pieces(), tile_mm) - 1.0).abs();
+    let fitted_error = (output_median_scale(fitted.parameterization.pieces(), tile_mm) - 1.0).abs();
     Ok(if fitted_error <= error { fitted } else { result })
 }
 
