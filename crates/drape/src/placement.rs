@@ -169,7 +169,7 @@ fn box_distance(p: [f64; 3], lo: [f64; 3], hi: [f64; 3]) -> f64 {
 /// Draw every piece in towards the body (positions in metres, changed in place): piece by
 /// piece, a horizontal translation towards the vertical axis through the origin, along the
 /// direction from the axis to the piece's centroid, as far as the piece stays
-/// [`SNUG_CLEARANCE_M`] clear of every capsule (the largest multiple of [`SNUG_STEP_M`] before
+/// [`SNUG_CLEARANCE_M`] clear of every capsule (the largest multiple of `SNUG_STEP_M` before
 /// the first step that comes closer, never past the axis). GarmentCode's placement is a loose
 /// box around its body (the skirt panels stand 0.7 m out); sewn from there, light pieces such as
 /// a waistband are dragged out by the heavy ones. Drawn in, each piece keeps its orientation and
@@ -179,7 +179,7 @@ fn box_distance(p: [f64; 3], lo: [f64; 3], hi: [f64; 3]) -> f64 {
 /// The cost does not grow with the distance: every capsule lies within the radius R of the
 /// axis (its farthest horizontal point, plus the clearance), so no step is tested before the
 /// first shift s₀ at which some vertex enters that disc (solved exactly per vertex, see
-/// [`enter_disc`]); from ⌊s₀ / step⌋ on the steps are tested one by one, at most (2R + piece
+/// `enter_disc`); from ⌊s₀ / step⌋ on the steps are tested one by one, at most (2R + piece
 /// width) / step of them.
 ///
 /// A piece whose nearest vertex is more than [`MAX_START_DISTANCE_M`] from the body proxy's

@@ -25,7 +25,7 @@ pub struct MeshOptions {
     /// side h, which makes interior edges about as long as boundary edges.
     pub max_area_mm2: Option<f64>,
     /// Grade the boundary counts at segment joints (edges meeting at a joint within
-    /// [`MAX_EDGE_RATIO`](crate::sampling::MAX_EDGE_RATIO), carried across seams) so refinement
+    /// a length ratio of 1.5 (`MAX_EDGE_RATIO`), carried across seams) so refinement
     /// reaches the angle limit next to short segments. Default true. Off, every segment gets
     /// ⌈L/h⌉ edges (at least `min_samples_per_segment + 1`, the larger over each seam) and a short
     /// segment stays one edge or a few: the boundary spacing stays ≈ h everywhere, at the price of

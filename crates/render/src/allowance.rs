@@ -46,7 +46,7 @@ pub struct AllowanceEdge {
     pub prev: u32,
     /// Outward unit normal, pixel coordinates (zero for an edge of zero length in pixels).
     pub normal: Vec2,
-    /// The conformal extension of the boundary values outward (see [`edge_map`]).
+    /// The conformal extension of the boundary values outward (see `edge_map`).
     pub map: Affine,
 }
 

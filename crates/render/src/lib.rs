@@ -6,7 +6,7 @@
 //! grid) → [`rasterize_piece`] (row bands in parallel, streamed) → [`render_print`] (PNG + PDF
 //! streams in one pass) / [`rasterize_to_rgba`] (small images); [`pack`] lays the cut-line boxes
 //! on the roll; [`layout_pdf`], [`layout_png`], [`preview_png`], [`garment_obj`], [`garment_glb`]
-//! write the files. The only input besides the garment is the [`Parameterization`]
+//! write the files. The only input besides the garment is the [`Parameterization`](unseam_param::Parameterization)
 //! (unseam_param) and a [`Tile`](unseam_wallpaper::Tile) sampler; each image's pixel grid is the
 //! [`PieceFrame`](unseam_param::PieceFrame) of the run folder's layout, and the seam allowance
 //! starts from the piece's [`Topology`](unseam_param::Topology) boundary.

@@ -1,6 +1,6 @@
 //! The two small overview images: `layout.png` (the fabric layout at a low DPI, pHYs set so its
 //! physical size is still exact) and `preview.png` (every piece side by side with its name and a
-//! label "S<n>" at the middle of both sides of seam n, so a sewer can see which edges meet).
+//! label "S`n`" at the middle of both sides of seam n, so a sewer can see which edges meet).
 
 use crate::error::RenderError;
 use crate::layout::Layout;

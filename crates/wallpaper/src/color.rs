@@ -6,12 +6,12 @@ use std::sync::OnceLock;
 /// Entries of the linear → sRGB8 table; 2¹⁴ keeps the error within one 8-bit level down to black.
 pub(crate) const TO_SRGB_LEN: usize = 1 << 14;
 
-/// sRGB transfer curve, decode: sRGB in [0,1] → linear.
+/// sRGB transfer curve, decode: sRGB in \[0,1\] → linear.
 pub fn srgb_to_linear(c: f64) -> f64 {
     if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
 }
 
-/// sRGB transfer curve, encode: linear in [0,1] → sRGB.
+/// sRGB transfer curve, encode: linear in \[0,1\] → sRGB.
 pub fn linear_to_srgb(c: f64) -> f64 {
     if c <= 0.003_130_8 { c * 12.92 } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 }
 }

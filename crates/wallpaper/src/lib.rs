@@ -5,7 +5,7 @@
 //! Convention (pattern space): Cartesian coordinates in units of the first lattice vector; the
 //! rotation centre of highest order at the origin; the square lattice (1,0),(0,1) for p4, p4m,
 //! p4g; the hexagonal lattice (1,0),(½,√3/2) for p3, p3m1, p31m, p6, p6m. A tile image covers
-//! the repeat rectangle [0,1] × [0,H] (H = 1 square, √3 hexagonal) with the origin at its
+//! the repeat rectangle \[0,1\] × \[0,H\] (H = 1 square, √3 hexagonal) with the origin at its
 //! lower-left corner. See `docs/wallpaper.md`.
 
 mod check;
