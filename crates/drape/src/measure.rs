@@ -18,7 +18,7 @@
 //!
 //! Percentiles are nearest-rank on the sorted values (deterministic).
 
-use crate::sewn::SewnGarment;
+use crate::sewn::{SewnGarment, SewnPiece};
 use crate::vec3::{add, cross, dot, norm, normalize, scale, sub};
 use serde::Serialize;
 
@@ -103,6 +103,57 @@ pub fn area_vector(p: &[[f64; 3]], t: [u32; 3]) -> [f64; 3] {
 
 /// Measure a garment.
 pub fn measure(g: &SewnGarment) -> Measures {
+    let (seam_gap_max_mm, seam_gap_p95_mm, seam_gap_worst) = seam_gaps(g);
+    let in_pairs = seam_pair_counts(g);
+    let mut acc = Accumulated { min_ratio: f64::INFINITY, ..Accumulated::default() };
+    for (pi, p) in g.pieces.iter().enumerate() {
+        let (normals, around) = measure_edges(pi, p, &in_pairs, &mut acc);
+        measure_triangles(p, &normals, &around, &mut acc);
+    }
+    let Accumulated {
+        mut strain,
+        mut squeeze,
+        stretch_max_at,
+        triangles,
+        inverted,
+        min_ratio,
+        inverted_at,
+    } = acc;
+    let edges = strain.len();
+    let stretch_max = strain.iter().copied().fold(0.0, f64::max);
+    let stretch_p95 = percentile(&mut strain, 0.95);
+    let compression_p95 = percentile(&mut squeeze, 0.95);
+    Measures {
+        seam_pairs: g.seams.len(),
+        seam_gap_max_mm,
+        seam_gap_p95_mm,
+        seam_gap_worst,
+        edges,
+        stretch_p95,
+        stretch_max,
+        stretch_max_at: stretch_max_at.map(|(_, e)| e),
+        compression_p95,
+        triangles,
+        inverted_triangles: inverted,
+        min_area_ratio: if min_ratio.is_finite() { min_ratio } else { 0.0 },
+        inverted_at,
+    }
+}
+
+/// What the per-piece stages add up over the garment.
+#[derive(Default)]
+struct Accumulated {
+    strain: Vec<f64>,
+    squeeze: Vec<f64>,
+    stretch_max_at: Option<(f64, StretchedEdge)>,
+    triangles: usize,
+    inverted: usize,
+    min_ratio: f64,
+    inverted_at: Vec<InvertedTriangle>,
+}
+
+/// The largest seam gap (mm), the p95 gap and the pieces of the worst seam.
+fn seam_gaps(g: &SewnGarment) -> (f64, f64, String) {
     let mut gaps: Vec<f64> = g
         .seams
         .iter()
@@ -122,106 +173,103 @@ pub fn measure(g: &SewnGarment) -> Measures {
         }
     }
     let seam_gap_p95_mm = percentile(&mut gaps, 0.95);
+    (seam_gap_max_mm, seam_gap_p95_mm, seam_gap_worst)
+}
+
+/// How many seam pairs each (piece, vertex) is in.
+fn seam_pair_counts(g: &SewnGarment) -> std::collections::BTreeMap<(u32, u32), usize> {
     let mut in_pairs: std::collections::BTreeMap<(u32, u32), usize> = Default::default();
     for s in &g.seams {
         *in_pairs.entry(s.a).or_default() += 1;
         *in_pairs.entry(s.b).or_default() += 1;
     }
-    let mut stretch_max_at: Option<(f64, StretchedEdge)> = None;
-    let mut strain = Vec::new();
-    let mut squeeze = Vec::new();
-    let mut triangles = 0;
-    let mut inverted = 0;
-    let mut min_ratio = f64::INFINITY;
-    let mut inverted_at = Vec::new();
-    for (pi, p) in g.pieces.iter().enumerate() {
-        let mut edges: Vec<(u32, u32, usize)> = Vec::with_capacity(p.triangles.len() * 3);
-        for (ti, t) in p.triangles.iter().enumerate() {
-            for k in 0..3 {
-                let (a, b) = (t[k], t[(k + 1) % 3]);
-                edges.push((a.min(b), a.max(b), ti));
-            }
-        }
-        edges.sort_unstable();
-        let normals: Vec<[f64; 3]> =
-            p.triangles.iter().map(|&t| area_vector(&p.position, t)).collect();
-        let mut around = vec![[0.0; 3]; p.triangles.len()];
-        let mut k = 0;
-        while k < edges.len() {
-            let (a, b, t0) = edges[k];
-            let (r0, r1) = (p.rest[a as usize], p.rest[b as usize]);
-            let l0 = ((r0[0] - r1[0]).powi(2) + (r0[1] - r1[1]).powi(2)).sqrt() * 1e-3;
-            let l = norm(sub(p.position[a as usize], p.position[b as usize]));
-            if l0 > 0.0 {
-                let e = (l / l0 - 1.0).max(0.0);
-                strain.push(e);
-                squeeze.push((1.0 - l / l0).max(0.0));
-                if e > 0.0 && stretch_max_at.as_ref().is_none_or(|(m, _)| e > *m) {
-                    let (pa, pb) = (p.position[a as usize], p.position[b as usize]);
-                    let mid = scale(add(pa, pb), 0.5e3);
-                    let pairs = |v: u32| in_pairs.get(&(pi as u32, v)).copied().unwrap_or(0);
-                    stretch_max_at = Some((
-                        e,
-                        StretchedEdge {
-                            piece: p.name.clone(),
-                            vertices: [a, b],
-                            at_mm: mid.map(|v| (v * 10.0).round() / 10.0),
-                            rest_mm: (l0 * 1e4).round() / 10.0,
-                            seam_pairs: pairs(a) + pairs(b),
-                        },
-                    ));
-                }
-            }
-            let mut m = k + 1;
-            while m < edges.len() && edges[m].0 == a && edges[m].1 == b {
-                let t1 = edges[m].2;
-                around[t0] = add(around[t0], normalize(normals[t1]));
-                around[t1] = add(around[t1], normalize(normals[t0]));
-                m += 1;
-            }
-            k = m;
-        }
-        for (ti, &t) in p.triangles.iter().enumerate() {
-            let [a, b, c] = t.map(|i| p.rest[i as usize]);
-            let rest = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])) * 1e-6;
-            let area = norm(normals[ti]);
-            let facing = dot(normals[ti], around[ti]);
-            let sign = if around[ti] == [0.0; 3] || facing > 0.0 { 1.0 } else { -1.0 };
-            let ratio = if rest > 0.0 { sign * area / rest } else { 0.0 };
-            min_ratio = min_ratio.min(ratio);
-            if ratio <= 0.0 {
-                inverted += 1;
-                if inverted_at.len() < MAX_LISTED {
-                    let c = t.map(|i| p.position[i as usize]);
-                    let centroid = scale(add(add(c[0], c[1]), c[2]), 1e3 / 3.0);
-                    inverted_at.push(InvertedTriangle {
-                        piece: p.name.clone(),
-                        triangle: ti,
-                        at_mm: centroid.map(|v| (v * 10.0).round() / 10.0),
-                        area_ratio: ratio,
-                    });
-                }
-            }
-            triangles += 1;
+    in_pairs
+}
+
+/// Stretch and compression of every edge of piece `pi` (into `acc`); returns each triangle's
+/// area vector and the sum of its neighbours' unit normals (for the inversion test).
+fn measure_edges(
+    pi: usize,
+    p: &SewnPiece,
+    in_pairs: &std::collections::BTreeMap<(u32, u32), usize>,
+    acc: &mut Accumulated,
+) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
+    let mut edges: Vec<(u32, u32, usize)> = Vec::with_capacity(p.triangles.len() * 3);
+    for (ti, t) in p.triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            edges.push((a.min(b), a.max(b), ti));
         }
     }
-    let edges = strain.len();
-    let stretch_max = strain.iter().copied().fold(0.0, f64::max);
-    let stretch_p95 = percentile(&mut strain, 0.95);
-    let compression_p95 = percentile(&mut squeeze, 0.95);
-    Measures {
-        seam_pairs: g.seams.len(),
-        seam_gap_max_mm,
-        seam_gap_p95_mm,
-        seam_gap_worst,
-        edges,
-        stretch_p95,
-        stretch_max,
-        stretch_max_at: stretch_max_at.map(|(_, e)| e),
-        compression_p95,
-        triangles,
-        inverted_triangles: inverted,
-        min_area_ratio: if min_ratio.is_finite() { min_ratio } else { 0.0 },
-        inverted_at,
+    edges.sort_unstable();
+    let normals: Vec<[f64; 3]> = p.triangles.iter().map(|&t| area_vector(&p.position, t)).collect();
+    let mut around = vec![[0.0; 3]; p.triangles.len()];
+    let mut k = 0;
+    while k < edges.len() {
+        let (a, b, t0) = edges[k];
+        let (r0, r1) = (p.rest[a as usize], p.rest[b as usize]);
+        let l0 = ((r0[0] - r1[0]).powi(2) + (r0[1] - r1[1]).powi(2)).sqrt() * 1e-3;
+        let l = norm(sub(p.position[a as usize], p.position[b as usize]));
+        if l0 > 0.0 {
+            let e = (l / l0 - 1.0).max(0.0);
+            acc.strain.push(e);
+            acc.squeeze.push((1.0 - l / l0).max(0.0));
+            if e > 0.0 && acc.stretch_max_at.as_ref().is_none_or(|(m, _)| e > *m) {
+                let (pa, pb) = (p.position[a as usize], p.position[b as usize]);
+                let mid = scale(add(pa, pb), 0.5e3);
+                let pairs = |v: u32| in_pairs.get(&(pi as u32, v)).copied().unwrap_or(0);
+                acc.stretch_max_at = Some((
+                    e,
+                    StretchedEdge {
+                        piece: p.name.clone(),
+                        vertices: [a, b],
+                        at_mm: mid.map(|v| (v * 10.0).round() / 10.0),
+                        rest_mm: (l0 * 1e4).round() / 10.0,
+                        seam_pairs: pairs(a) + pairs(b),
+                    },
+                ));
+            }
+        }
+        let mut m = k + 1;
+        while m < edges.len() && edges[m].0 == a && edges[m].1 == b {
+            let t1 = edges[m].2;
+            around[t0] = add(around[t0], normalize(normals[t1]));
+            around[t1] = add(around[t1], normalize(normals[t0]));
+            m += 1;
+        }
+        k = m;
+    }
+    (normals, around)
+}
+
+/// Area ratio against the rest shape of every triangle of `p`, inverted ones listed (into `acc`).
+fn measure_triangles(
+    p: &SewnPiece,
+    normals: &[[f64; 3]],
+    around: &[[f64; 3]],
+    acc: &mut Accumulated,
+) {
+    for (ti, &t) in p.triangles.iter().enumerate() {
+        let [a, b, c] = t.map(|i| p.rest[i as usize]);
+        let rest = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])) * 1e-6;
+        let area = norm(normals[ti]);
+        let facing = dot(normals[ti], around[ti]);
+        let sign = if around[ti] == [0.0; 3] || facing > 0.0 { 1.0 } else { -1.0 };
+        let ratio = if rest > 0.0 { sign * area / rest } else { 0.0 };
+        acc.min_ratio = acc.min_ratio.min(ratio);
+        if ratio <= 0.0 {
+            acc.inverted += 1;
+            if acc.inverted_at.len() < MAX_LISTED {
+                let c = t.map(|i| p.position[i as usize]);
+                let centroid = scale(add(add(c[0], c[1]), c[2]), 1e3 / 3.0);
+                acc.inverted_at.push(InvertedTriangle {
+                    piece: p.name.clone(),
+                    triangle: ti,
+                    at_mm: centroid.map(|v| (v * 10.0).round() / 10.0),
+                    area_ratio: ratio,
+                });
+            }
+        }
+        acc.triangles += 1;
     }
 }

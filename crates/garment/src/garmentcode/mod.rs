@@ -55,6 +55,34 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
     let file = source_name;
     let json: GcFile =
         serde_json::from_str(text).map_err(|e| GarmentError::json(file, text, &e))?;
+    let units_in_meter = units_in_meter(&json, file)?;
+    let scale = 1000.0 / units_in_meter;
+    let names: Vec<&String> = json.pattern.panels.keys().collect();
+    check_counts(&json, file)?;
+    let shapes = edge_shapes(&json, scale, file)?;
+    let stitches = json
+        .pattern
+        .stitches
+        .iter()
+        .enumerate()
+        .map(|(k, s)| decode_stitch(s, k, &names, &shapes, file))
+        .collect::<Result<Vec<_>, _>>()?;
+    check_stitch_uses(&stitches, &names, file)?;
+    let parts = edge_parts(&shapes, &stitches);
+    let (pieces, first) = build_pieces(&json, &shapes, &parts, scale);
+    let seams = build_seams(&stitches, &parts, &first);
+    let garment = Garment { name: garment_name(file), pieces, seams };
+    let units = format!(
+        "\"units_in_meter\": {} ({} mm each)",
+        crate::error::Num(units_in_meter),
+        crate::error::Num(scale)
+    );
+    finish(garment, file, &units)
+}
+
+/// `properties.units_in_meter` (default 100: centimetres), refused unless positive and finite,
+/// and the old absolute-curvature templates refused.
+fn units_in_meter(json: &GcFile, file: &str) -> Result<f64, GarmentError> {
     let units_in_meter = json.properties.units_in_meter.unwrap_or(100.0);
     if !(units_in_meter.is_finite() && units_in_meter > 0.0) {
         return Err(GarmentError::BadUnitsInMeter {
@@ -70,12 +98,12 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
                 .into(),
         });
     }
-    let scale = 1000.0 / units_in_meter;
-    let names: Vec<&String> = json.pattern.panels.keys().collect();
-    check_counts(&json, file)?;
+    Ok(units_in_meter)
+}
 
-    // Edge geometry in mm, panel-local coordinates as stored.
-    let mut shapes: Vec<Vec<EdgeShape>> = Vec::with_capacity(names.len());
+/// Edge geometry in mm, panel-local coordinates as stored, panels in name order.
+fn edge_shapes(json: &GcFile, scale: f64, file: &str) -> Result<Vec<Vec<EdgeShape>>, GarmentError> {
+    let mut shapes: Vec<Vec<EdgeShape>> = Vec::with_capacity(json.pattern.panels.len());
     for (name, panel) in &json.pattern.panels {
         let verts: Vec<Point> =
             panel.vertices.iter().map(|v| Point::new(v[0] * scale, v[1] * scale)).collect();
@@ -88,13 +116,15 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
         shapes.push(edges);
     }
 
-    let stitches = json
-        .pattern
-        .stitches
-        .iter()
-        .enumerate()
-        .map(|(k, s)| decode_stitch(s, k, &names, &shapes, file))
-        .collect::<Result<Vec<_>, _>>()?;
+    Ok(shapes)
+}
+
+/// No stitch sews an edge to itself, and no edge is in two stitches.
+fn check_stitch_uses(
+    stitches: &[Stitch],
+    names: &[&String],
+    file: &str,
+) -> Result<(), GarmentError> {
     let mut stitch_of: BTreeMap<EdgeKey, usize> = BTreeMap::new();
     for (k, s) in stitches.iter().enumerate() {
         if s.a == s.b {
@@ -118,19 +148,31 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
             stitch_of.insert(key, k);
         }
     }
+    Ok(())
+}
 
-    // How many parts each edge becomes: its own need, or its partner's if larger.
+/// How many parts each edge becomes: its own need, or its partner's if larger.
+fn edge_parts(shapes: &[Vec<EdgeShape>], stitches: &[Stitch]) -> Vec<Vec<usize>> {
     let mut parts: Vec<Vec<usize>> =
         shapes.iter().map(|p| p.iter().map(|e| e.min_parts(ARC_TOLERANCE_MM)).collect()).collect();
-    for s in &stitches {
+    for s in stitches {
         let n = parts[s.a.0][s.a.1].max(parts[s.b.0][s.b.1]);
         parts[s.a.0][s.a.1] = n;
         parts[s.b.0][s.b.1] = n;
     }
+    parts
+}
 
-    // Pieces; first[p][e] is the index of edge e's first segment in piece p.
-    let mut pieces = Vec::with_capacity(names.len());
-    let mut first: Vec<Vec<usize>> = Vec::with_capacity(names.len());
+/// The pieces (counter-clockwise, mirrored where stored from the wrong side) and `first[p][e]`,
+/// the index of edge e's first segment in piece p.
+fn build_pieces(
+    json: &GcFile,
+    shapes: &[Vec<EdgeShape>],
+    parts: &[Vec<usize>],
+    scale: f64,
+) -> (Vec<Piece>, Vec<Vec<usize>>) {
+    let mut pieces = Vec::with_capacity(shapes.len());
+    let mut first: Vec<Vec<usize>> = Vec::with_capacity(shapes.len());
     for (p, (name, panel)) in json.pattern.panels.iter().enumerate() {
         let mut boundary = Vec::new();
         let mut firsts = Vec::with_capacity(shapes[p].len());
@@ -156,9 +198,13 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
         pieces.push(piece);
         first.push(firsts);
     }
+    (pieces, first)
+}
 
+/// One seam per part of every stitch, in segment order.
+fn build_seams(stitches: &[Stitch], parts: &[Vec<usize>], first: &[Vec<usize>]) -> Vec<Seam> {
     let mut seams = Vec::new();
-    for s in &stitches {
+    for s in stitches {
         let n = parts[s.a.0][s.a.1];
         for k in 0..n {
             let kb = if s.right_wrong { k } else { n - 1 - k };
@@ -168,14 +214,7 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
         }
     }
     seams.sort_by_key(|s| (s.a, s.b));
-
-    let garment = Garment { name: garment_name(file), pieces, seams };
-    let units = format!(
-        "\"units_in_meter\": {} ({} mm each)",
-        crate::error::Num(units_in_meter),
-        crate::error::Num(scale)
-    );
-    finish(garment, file, &units)
+    seams
 }
 
 /// The caps of [`validate`](crate::validate) on panels and edges, before any geometry is built

@@ -33,6 +33,18 @@ pub fn report_html(
     maps: &[String],
 ) -> String {
     let mut h = String::new();
+    head_and_summary(&mut h, garment, m);
+    seams_table(&mut h, m);
+    pieces_table(&mut h, m);
+    strip_figures(&mut h, m, strips);
+    heat_map_figures(&mut h, maps);
+    run_sections(&mut h, run);
+    h.push_str("</body></html>\n");
+    h
+}
+
+/// The page head, the title and the one-paragraph summary with the problems found.
+fn head_and_summary(h: &mut String, garment: &Garment, m: &Metrics) {
     let title = format!("unseam report: {} ({})", esc(&garment.name), esc(m.method.as_str()));
     let _ = write!(
         h,
@@ -61,6 +73,10 @@ pub fn report_html(
     for p in &m.problems {
         let _ = writeln!(h, "<p class=\"over\">Problem: {}</p>", esc(p));
     }
+}
+
+/// The per-seam table.
+fn seams_table(h: &mut String, m: &Metrics) {
     h.push_str("<h2>Seams</h2>\n<p>C0: distance between the two sides' pattern points modulo the group, \
         in mm of fabric. C1: relative jump of the print's Jacobian across the seam (0 = smooth).</p>\n\
         <table><tr><th>seam</th><th>C0 max mm</th><th>C0 mean mm</th><th>at s</th><th>C1 mean</th>\
@@ -79,6 +95,10 @@ pub fn report_html(
             s.samples
         );
     }
+}
+
+/// The per-piece table.
+fn pieces_table(h: &mut String, m: &Metrics) {
     h.push_str(
         "</table>\n<h2>Pieces</h2>\n<p>Scale √(σ1σ2) (1 = tile at nominal size) and conformal \
         ratio σ1/σ2 (1 = undistorted), area-weighted median / p95 / max.</p>\n\
@@ -100,6 +120,10 @@ pub fn report_html(
         );
     }
     h.push_str("</table>\n");
+}
+
+/// One figure per seam strip, captioned with its continuity.
+fn strip_figures(h: &mut String, m: &Metrics, strips: &[String]) {
     h.push_str(
         "<h2>Seam strips</h2>\n<p>Each strip shows the seam as sewn: side a above the line \
         (marked by the ticks at both ends), side b below, glued along the seam. A continuous print \
@@ -117,6 +141,10 @@ pub fn report_html(
             n = esc(name)
         );
     }
+}
+
+/// The heat maps with their colour legend.
+fn heat_map_figures(h: &mut String, maps: &[String]) {
     let _ = write!(
         h,
         "<h2>Distortion heat maps</h2>\n<p>Conformal ratio per triangle, log scale: \
@@ -138,6 +166,10 @@ pub fn report_html(
             n = esc(name)
         );
     }
+}
+
+/// The run's timings and warnings, when there are any.
+fn run_sections(h: &mut String, run: &RunInfo) {
     if !run.timings_s.is_empty() {
         h.push_str("<h2>Timings</h2>\n<table><tr><th>stage</th><th>seconds</th></tr>\n");
         for (stage, t) in &run.timings_s {
@@ -152,6 +184,4 @@ pub fn report_html(
         }
         h.push_str("</ul>\n");
     }
-    h.push_str("</body></html>\n");
-    h
 }
