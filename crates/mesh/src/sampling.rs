@@ -112,31 +112,9 @@ pub(crate) fn edge_counts(g: &Garment, opts: &MeshOptions) -> Result<Vec<Vec<usi
 /// Raise counts until the boundary edges meeting at every segment endpoint differ in length by at
 /// most [`MAX_EDGE_RATIO`], keeping both sides of every seam equal.
 pub(crate) fn grade(g: &Garment, counts: &mut [Vec<usize>]) {
-    let lengths: Vec<Vec<f64>> =
-        g.pieces.iter().map(|p| p.boundary.iter().map(|s| s.length()).collect()).collect();
-    loop {
-        let mut changed = false;
-        for (pi, piece_lengths) in lengths.iter().enumerate() {
-            let m = piece_lengths.len();
-            for i in 0..m {
-                let j = (i + 1) % m;
-                let (li, lj) = (piece_lengths[i], piece_lengths[j]);
-                let (ei, ej) = (li / counts[pi][i] as f64, lj / counts[pi][j] as f64);
-                // Refine whichever side has the longer edges so that it is within the ratio.
-                let (k, len, short) = if ei > ej { (i, li, ej) } else { (j, lj, ei) };
-                let need = (len / (MAX_EDGE_RATIO * short)).ceil();
-                let need = if need < u32::MAX as f64 { need as usize } else { u32::MAX as usize };
-                if need > counts[pi][k] {
-                    counts[pi][k] = need;
-                    changed = true;
-                }
-            }
-        }
-        if !changed {
-            break;
-        }
-        equalise_seams(g, counts);
-    }
+    // No cap: the callers' budget check ([`boundary_edge_total`]) has refused the garments whose
+    // grading does not converge.
+    let _ = grade_within(g, counts, usize::MAX);
 }
 
 /// The total number of boundary edges [`sample_boundaries`] would make with these options, found
@@ -151,15 +129,28 @@ pub fn boundary_edge_total(g: &Garment, opts: &MeshOptions, max_edges: usize) ->
     opts.validate().ok()?;
     let mut counts = edge_counts_ungraded(g, opts)?;
     equalise_seams(g, &mut counts);
-    let total = |c: &[Vec<usize>]| c.iter().flatten().fold(0usize, |a, &n| a.saturating_add(n));
-    if total(&counts) > max_edges {
+    if total_edges(&counts) > max_edges {
         return None;
     }
-    if !opts.grade_joints {
-        return Some(total(&counts));
+    if opts.grade_joints {
+        grade_within(g, &mut counts, max_edges)?;
     }
+    Some(total_edges(&counts))
+}
+
+/// Every count summed (saturating).
+fn total_edges(counts: &[Vec<usize>]) -> usize {
+    counts.iter().flatten().fold(0usize, |a, &n| a.saturating_add(n))
+}
+
+/// The grading rounds of [`grade`]: raise the longer-edged side at every joint to within
+/// [`MAX_EDGE_RATIO`] of its neighbour, then equalise the seams, until nothing changes; `None` as
+/// soon as the total passes `max_edges` (a single count is never raised past `max_edges + 1`, nor
+/// past `u32::MAX`).
+fn grade_within(g: &Garment, counts: &mut [Vec<usize>], max_edges: usize) -> Option<()> {
     let lengths: Vec<Vec<f64>> =
         g.pieces.iter().map(|p| p.boundary.iter().map(|s| s.length()).collect()).collect();
+    let cap = (u32::MAX as usize).min(max_edges.saturating_add(1));
     loop {
         let mut changed = false;
         for (pi, piece_lengths) in lengths.iter().enumerate() {
@@ -168,22 +159,22 @@ pub fn boundary_edge_total(g: &Garment, opts: &MeshOptions, max_edges: usize) ->
                 let j = (i + 1) % m;
                 let (li, lj) = (piece_lengths[i], piece_lengths[j]);
                 let (ei, ej) = (li / counts[pi][i] as f64, lj / counts[pi][j] as f64);
+                // Refine whichever side has the longer edges so that it is within the ratio.
                 let (k, len, short) = if ei > ej { (i, li, ej) } else { (j, lj, ei) };
                 let need = (len / (MAX_EDGE_RATIO * short)).ceil();
-                let need = if need < max_edges as f64 { need as usize } else { max_edges + 1 };
+                let need = if need < cap as f64 { need as usize } else { cap };
                 if need > counts[pi][k] {
                     counts[pi][k] = need;
                     changed = true;
                 }
             }
         }
-        equalise_seams(g, &mut counts);
-        let t = total(&counts);
-        if t > max_edges {
-            return None;
-        }
         if !changed {
-            return Some(t);
+            return Some(());
+        }
+        equalise_seams(g, counts);
+        if total_edges(counts) > max_edges {
+            return None;
         }
     }
 }
