@@ -89,14 +89,19 @@ impl Method {
     pub const ALL: [Method; 4] =
         [Method::Naive, Method::Sixfold, Method::Shape, Method::Crossfield];
 
+    /// The name its parameterization records (one spelling for both, in `unseam-param`).
+    pub fn method_name(self) -> unseam_param::MethodName {
+        match self {
+            Method::Naive => unseam_param::MethodName::Naive,
+            Method::Sixfold => unseam_param::MethodName::Sixfold,
+            Method::Shape => unseam_param::MethodName::Shape,
+            Method::Crossfield => unseam_param::MethodName::Crossfield,
+        }
+    }
+
     /// The method's name, as `--method` takes it and the parameterization records it.
     pub fn name(self) -> &'static str {
-        match self {
-            Method::Naive => "naive",
-            Method::Sixfold => "sixfold",
-            Method::Shape => "shape",
-            Method::Crossfield => "crossfield",
-        }
+        self.method_name().as_str()
     }
 
     /// The best method for a group (`auto`): `sixfold` for p6/p6m (exact continuity by
