@@ -140,6 +140,8 @@ mod tests {
                 })
                 .collect(),
             placement: None,
+            grain: crate::DEFAULT_GRAIN,
+            mirror_of: None,
         }
     }
 

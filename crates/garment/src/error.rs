@@ -338,6 +338,30 @@ pub enum GarmentError {
         /// The allowed magnitude, with its unit.
         limit: String,
     },
+    /// A piece's `grain` or `mirror_of` that cannot be used.
+    #[error("{file}: piece '{piece}': {field}: {problem}")]
+    BadPieceField {
+        /// Source name.
+        file: String,
+        /// Piece.
+        piece: String,
+        /// `grain`, `mirror_of`.
+        field: String,
+        /// What is wrong and what to do.
+        problem: String,
+    },
+    /// A seam's `match` that is not one of the priorities.
+    #[error(
+        "{file}: {seam}: match {value:?} is not a seam priority; write \"must\" (the default), \"prefer\" or \"free\""
+    )]
+    BadSeamMatch {
+        /// Source name.
+        file: String,
+        /// Which seam.
+        seam: SeamLabel,
+        /// What was written.
+        value: String,
+    },
     /// The file is not a regular file (a FIFO, a device, a folder) or is larger than
     /// [`MAX_GARMENT_FILE_BYTES`](crate::MAX_GARMENT_FILE_BYTES); refused before reading.
     #[error("{file}: {problem}")]

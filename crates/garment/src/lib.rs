@@ -34,8 +34,8 @@ pub use load::{Format, Loaded, MAX_GARMENT_FILE_BYTES, detect_format, load_garme
 pub use names::is_valid_name;
 pub use native::{CLOSE_SNAP_MM, FORMAT_VERSION, mm_per_unit, read_native, write_native};
 pub use orient::{orient, remap_reversed, reverse_loop};
-pub use piece::{Piece, Placement};
-pub use seam::{Seam, SegmentRef};
+pub use piece::{DEFAULT_GRAIN, Piece, Placement};
+pub use seam::{Seam, SeamMatch, SegmentRef};
 pub use segment::{ARCLEN_ACCURACY_MM, Curve, Segment};
 pub use validate::{
     MAX_COORDINATE_MM, MAX_PIECE_SIZE_MM, MAX_PIECES, MAX_PLACEMENT_MM, MAX_ROTATION_DEG,

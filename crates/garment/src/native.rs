@@ -15,10 +15,12 @@
 use crate::error::{At, GarmentError, Mm, SeamLabel};
 use crate::load::{Loaded, finish};
 use crate::names::{quoted_list, segment_list};
-use crate::{Curve, Garment, Piece, Placement, Seam, Segment, SegmentRef};
+use crate::{
+    Curve, DEFAULT_GRAIN, Garment, Piece, Placement, Seam, SeamMatch, Segment, SegmentRef,
+};
 use serde::Deserialize;
 use std::fmt::Write as _;
-use unseam_geom::{CubicBez, Line, Point};
+use unseam_geom::{CubicBez, Line, Point, Vec2};
 
 /// The native format version this build reads and writes.
 pub const FORMAT_VERSION: u64 = 1;
@@ -43,6 +45,10 @@ struct PieceJson {
     segments: Vec<SegmentJson>,
     #[serde(default)]
     placement: Option<PlacementJson>,
+    #[serde(default)]
+    grain: Option<[f64; 2]>,
+    #[serde(default)]
+    mirror_of: Option<String>,
 }
 
 #[derive(Deserialize)]
@@ -69,6 +75,8 @@ struct SeamJson {
     b: String,
     #[serde(default)]
     same_direction: bool,
+    #[serde(default, rename = "match")]
+    matching: Option<String>,
 }
 
 /// Millimetres per unit of a native file's `units`.
@@ -151,18 +159,79 @@ fn parse_native(text: &str, file: &str) -> Result<(Garment, String), GarmentErro
             rotation_deg: p.rotation_deg,
             mirrored: p.mirrored,
         });
-        pieces.push(Piece { name: pj.name, boundary, placement });
+        let grain = grain_of(pj.grain, file, &pj.name)?;
+        pieces.push(Piece { name: pj.name, boundary, placement, grain, mirror_of: pj.mirror_of });
     }
     let mut garment = Garment { name: json.name, pieces, seams: Vec::new() };
     crate::validate::check_names(&garment, file)?;
+    check_mirrors(&garment, file)?;
     for (k, sj) in json.seams.iter().enumerate() {
         let label = SeamLabel::seams(k);
         let a = resolve(&garment, &sj.a, file, label)?;
         let b = resolve(&garment, &sj.b, file, label)?;
-        garment.seams.push(Seam { a, b, same_direction: sj.same_direction });
+        let matching = match sj.matching.as_deref() {
+            None => SeamMatch::Must,
+            Some(m) => SeamMatch::parse(m).ok_or_else(|| GarmentError::BadSeamMatch {
+                file: file.into(),
+                seam: label,
+                value: m.into(),
+            })?,
+        };
+        garment.seams.push(Seam { a, b, same_direction: sj.same_direction, matching });
     }
     let units = format!("{:?} ({scale} mm each)", json.units);
     Ok((garment, units))
+}
+
+/// A piece's grain as a unit vector: +y when absent; a finite, non-zero direction otherwise.
+fn grain_of(grain: Option<[f64; 2]>, file: &str, piece: &str) -> Result<Vec2, GarmentError> {
+    let Some([x, y]) = grain else {
+        return Ok(DEFAULT_GRAIN);
+    };
+    let len = x.hypot(y);
+    if !(len.is_finite() && len > 1e-9 && len < 1e12) {
+        return Err(GarmentError::BadPieceField {
+            file: file.into(),
+            piece: piece.into(),
+            field: "grain".into(),
+            problem: format!(
+                "[{x}, {y}] is not a direction; give the grain as a non-zero vector [x, y] in \
+                 the piece's coordinates (e.g. [0, 1] for +y, the default)"
+            ),
+        });
+    }
+    Ok(Vec2::new(x / len, y / len))
+}
+
+/// Every `mirror_of` names another piece, and no two pieces claim the same partner.
+fn check_mirrors(garment: &Garment, file: &str) -> Result<(), GarmentError> {
+    let mut claimed: Vec<(&str, &str)> = Vec::new();
+    for p in &garment.pieces {
+        let Some(m) = &p.mirror_of else { continue };
+        let bad = |problem: String| GarmentError::BadPieceField {
+            file: file.into(),
+            piece: p.name.clone(),
+            field: "mirror_of".into(),
+            problem,
+        };
+        if *m == p.name {
+            return Err(bad("a piece cannot be its own mirror image; name its partner".into()));
+        }
+        if !garment.pieces.iter().any(|q| q.name == *m) {
+            let known: Vec<&str> = garment.pieces.iter().map(|q| q.name.as_str()).collect();
+            return Err(bad(format!(
+                "there is no piece '{m}'; the pieces are {}",
+                known.join(", ")
+            )));
+        }
+        if let Some((other, _)) = claimed.iter().find(|(_, t)| *t == m.as_str()) {
+            return Err(bad(format!(
+                "'{m}' is already the mirror image of '{other}'; a piece has one mirror partner"
+            )));
+        }
+        claimed.push((&p.name, m));
+    }
+    Ok(())
 }
 
 /// The curve with its end point replaced.
@@ -244,6 +313,13 @@ pub fn write_native(garment: &Garment) -> String {
                 p.mirrored
             );
         }
+        if piece.grain != DEFAULT_GRAIN {
+            let _ =
+                writeln!(out, "      \"grain\": [{}, {}],", num(piece.grain.x), num(piece.grain.y));
+        }
+        if let Some(m) = &piece.mirror_of {
+            let _ = writeln!(out, "      \"mirror_of\": {},", string(m));
+        }
         let _ = writeln!(out, "      \"segments\": [");
         for (si, seg) in piece.boundary.iter().enumerate() {
             let comma = if si + 1 < piece.boundary.len() { "," } else { "" };
@@ -268,7 +344,11 @@ pub fn write_native(garment: &Garment) -> String {
     let _ = writeln!(out, "  \"seams\": [");
     for (k, seam) in garment.seams.iter().enumerate() {
         let comma = if k + 1 < garment.seams.len() { "," } else { "" };
-        let dir = if seam.same_direction { ", \"same_direction\": true" } else { "" };
+        let mut dir =
+            if seam.same_direction { ", \"same_direction\": true" } else { "" }.to_string();
+        if seam.matching != SeamMatch::Must {
+            dir.push_str(&format!(", \"match\": \"{}\"", seam.matching.as_str()));
+        }
         let _ = writeln!(
             out,
             "    {{\"a\": {}, \"b\": {}{dir}}}{comma}",

@@ -1,7 +1,7 @@
 //! A piece: one flat fabric shape, drawn as seen from its printed side.
 
 use crate::segment::Segment;
-use unseam_geom::Point;
+use unseam_geom::{Point, Vec2};
 
 /// Where a piece sat in 3D in the source file (GarmentCode keeps a rough placement around the
 /// body for its cloth simulator). Kept for a 3D preview; never used for 2D mapping.
@@ -25,9 +25,35 @@ pub struct Piece {
     pub boundary: Vec<Segment>,
     /// 3D placement from the source file, if it had one.
     pub placement: Option<Placement>,
+    /// The grain: the unit direction, in piece coordinates, the print's "up" should follow on
+    /// this piece (native `grain`, default +y; GarmentCode import derives it from the 3D placement).
+    pub grain: Vec2,
+    /// This piece is the mirror image of the named one (a left and right piece): a designer
+    /// expects the print on both to be mirror images too.
+    pub mirror_of: Option<String>,
 }
 
+/// The default grain, +y: the print's "up" along the piece's y axis.
+pub const DEFAULT_GRAIN: Vec2 = Vec2::new(0.0, 1.0);
+
 impl Piece {
+    /// A piece on the default grain (+y), mirroring nothing, with no 3D placement.
+    pub fn new(name: impl Into<String>, boundary: Vec<Segment>) -> Piece {
+        Piece {
+            name: name.into(),
+            boundary,
+            placement: None,
+            grain: DEFAULT_GRAIN,
+            mirror_of: None,
+        }
+    }
+
+    /// The grain's angle against +y, radians, counter-clockwise positive (0 = the default grain).
+    pub fn grain_angle(&self) -> f64 {
+        // Angle from +y to the grain: atan2 of (−x, y).
+        (-self.grain.x).atan2(self.grain.y)
+    }
+
     /// Index of the segment with this id.
     pub fn segment_index(&self, id: &str) -> Option<usize> {
         self.boundary.iter().position(|s| s.id == id)

@@ -22,6 +22,42 @@ pub struct Seam {
     pub b: SegmentRef,
     /// True for a right-to-wrong seam (a(s) meets b(s)).
     pub same_direction: bool,
+    /// How strictly the print must match across this seam (native `match`, default `must`).
+    pub matching: SeamMatch,
+}
+
+/// How strictly the print must be continuous across a seam, when the print's grain and
+/// continuity conflict (a set-in sleeve hangs at an angle to the body).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, PartialOrd, Ord)]
+pub enum SeamMatch {
+    /// Exactly continuous (the default).
+    #[default]
+    Must,
+    /// Continuous unless holding it would turn a piece off its grain; a break is reported.
+    Prefer,
+    /// Not matched (how ready-to-wear treats many armholes).
+    Free,
+}
+
+impl SeamMatch {
+    /// The native format's spelling: `must`, `prefer`, `free`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SeamMatch::Must => "must",
+            SeamMatch::Prefer => "prefer",
+            SeamMatch::Free => "free",
+        }
+    }
+
+    /// Parse the native spelling.
+    pub fn parse(s: &str) -> Option<SeamMatch> {
+        match s {
+            "must" => Some(SeamMatch::Must),
+            "prefer" => Some(SeamMatch::Prefer),
+            "free" => Some(SeamMatch::Free),
+            _ => None,
+        }
+    }
 }
 
 impl Seam {

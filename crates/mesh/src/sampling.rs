@@ -294,6 +294,8 @@ mod tests {
                 })
                 .collect(),
             placement: None,
+            grain: unseam_garment::DEFAULT_GRAIN,
+            mirror_of: None,
         }
     }
 
@@ -305,6 +307,7 @@ mod tests {
             a: SegmentRef { piece: pa, segment: sa },
             b: SegmentRef { piece: pb, segment: sb },
             same_direction: false,
+            matching: Default::default(),
         };
         let g = Garment {
             name: "t".into(),
@@ -343,6 +346,7 @@ mod tests {
                 a: SegmentRef { piece: 0, segment: 1 },
                 b: SegmentRef { piece: 1, segment: 3 },
                 same_direction: false,
+                matching: Default::default(),
             }],
         };
         let samples = match sample_boundaries(&g, &MeshOptions::with_spacing(5.0)) {

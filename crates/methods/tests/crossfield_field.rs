@@ -407,11 +407,7 @@ fn l_shape() -> Garment {
             curve: Curve::Line(Line::new(p[i], p[(i + 1) % 6])),
         })
         .collect();
-    Garment {
-        name: "l_shape".into(),
-        pieces: vec![Piece { name: "l".into(), boundary, placement: None }],
-        seams: Vec::new(),
-    }
+    Garment { name: "l_shape".into(), pieces: vec![Piece::new("l", boundary)], seams: Vec::new() }
 }
 
 #[test]

@@ -26,6 +26,8 @@ fn rect_piece(name: &str) -> Piece {
             line("left", (0.0, H), (0.0, 0.0)),
         ],
         placement: None,
+        grain: unseam_garment::DEFAULT_GRAIN,
+        mirror_of: None,
     }
 }
 
@@ -38,6 +40,7 @@ fn two_rectangles() -> Garment {
             a: SegmentRef { piece: 0, segment: 1 },
             b: SegmentRef { piece: 1, segment: 3 },
             same_direction: false,
+            matching: Default::default(),
         }],
     }
 }
@@ -182,6 +185,8 @@ fn coverage_of_a_half_disc_is_the_inscribed_polygon_ratio() {
             Segment { id: "arc2".into(), curve: Curve::Cubic(q2) },
         ],
         placement: None,
+        grain: unseam_garment::DEFAULT_GRAIN,
+        mirror_of: None,
     };
     let garment = Garment { name: "half".into(), pieces: vec![piece], seams: vec![] };
     // Boundary vertices: the diameter in 4 parts, then 8 points per arc at equal angles

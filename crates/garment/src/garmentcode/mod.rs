@@ -191,6 +191,8 @@ fn build_pieces(
                 rotation_deg: panel.rotation,
                 mirrored: false,
             }),
+            grain: crate::DEFAULT_GRAIN,
+            mirror_of: None,
         };
         if piece.signed_area() < 0.0 {
             mirror(&mut piece);
@@ -210,7 +212,12 @@ fn build_seams(stitches: &[Stitch], parts: &[Vec<usize>], first: &[Vec<usize>]) 
             let kb = if s.right_wrong { k } else { n - 1 - k };
             let a = SegmentRef { piece: s.a.0, segment: first[s.a.0][s.a.1] + k };
             let b = SegmentRef { piece: s.b.0, segment: first[s.b.0][s.b.1] + kb };
-            seams.push(Seam { a: a.min(b), b: a.max(b), same_direction: s.right_wrong });
+            seams.push(Seam {
+                a: a.min(b),
+                b: a.max(b),
+                same_direction: s.right_wrong,
+                matching: crate::SeamMatch::Must,
+            });
         }
     }
     seams.sort_by_key(|s| (s.a, s.b));

@@ -119,6 +119,8 @@ mod tests {
                 })
                 .collect(),
             placement: None,
+            grain: unseam_garment::DEFAULT_GRAIN,
+            mirror_of: None,
         }
     }
 
