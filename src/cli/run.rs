@@ -20,7 +20,7 @@ pub struct Args {
     /// Printed length of the tile's first lattice vector, mm [default: 60].
     #[arg(long, allow_negative_numbers = true)]
     pub tile_mm: Option<f64>,
-    /// Method: auto, naive, sixfold, shape, crossfield [default: auto = best for the group].
+    /// Method: auto, naive, sixfold, shape, crossfield, field [default: auto = best for the group].
     #[arg(long)]
     pub method: Option<String>,
     /// Print resolution [default: 150].
@@ -42,6 +42,11 @@ pub struct Args {
     /// thesis's comparison variant) [default: transfer].
     #[arg(long)]
     pub seams: Option<String>,
+    /// Method `field`: weight of the grain term; 0 = none (pieces turn as the seams alone say),
+    /// larger keeps each piece nearer its grain and twists the print inside pieces instead
+    /// [default: 0.1].
+    #[arg(long, allow_negative_numbers = true)]
+    pub grain_weight: Option<f64>,
     /// Read the settings from a TOML job file (flags given as well override it).
     #[arg(long)]
     pub job: Option<PathBuf>,
@@ -107,6 +112,9 @@ fn job_from(a: &Args) -> Result<Job> {
     }
     if let Some(m) = &a.marks {
         job.marks = m.clone();
+    }
+    if let Some(w) = a.grain_weight {
+        job.grain_weight = w;
     }
     if let Some(m) = &a.seams {
         job.seams = m.clone();

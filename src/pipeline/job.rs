@@ -77,6 +77,10 @@ pub struct Job {
     /// thesis 5.5.2) or `fixed` (seam vertices pinned, the thesis's comparison variant).
     #[serde(default = "default_seams")]
     pub seams: String,
+    /// Method `field` only: weight of the grain term (0 = the smoothest field, no grain term);
+    /// written to a job file only when it is not the default.
+    #[serde(default = "default_grain_weight", skip_serializing_if = "is_default_grain_weight")]
+    pub grain_weight: f64,
     /// Resource budget of the run, MB ([`budget`](super::budget)); written to a job file only
     /// when it is not the default.
     #[serde(default = "default_max_memory_mb", skip_serializing_if = "is_default_max_memory_mb")]
@@ -89,6 +93,14 @@ fn default_max_memory_mb() -> f64 {
 
 fn is_default_max_memory_mb(v: &f64) -> bool {
     *v == super::budget::DEFAULT_MAX_MEMORY_MB
+}
+
+fn default_grain_weight() -> f64 {
+    unseam_methods::FieldMethodOptions::default().grain_weight
+}
+
+fn is_default_grain_weight(v: &f64) -> bool {
+    *v == default_grain_weight()
 }
 
 fn default_seams() -> String {
@@ -111,6 +123,7 @@ impl Job {
             marks: default_marks(),
             force_symmetry: false,
             seams: default_seams(),
+            grain_weight: default_grain_weight(),
             max_memory_mb: default_max_memory_mb(),
         }
     }
@@ -172,6 +185,13 @@ impl Job {
         }
         if !["transfer", "fixed"].contains(&self.seams.as_str()) {
             bail!("--seams must be 'transfer' or 'fixed', got '{}'", self.seams);
+        }
+        if !(self.grain_weight.is_finite() && (0.0..=1e6).contains(&self.grain_weight)) {
+            bail!(
+                "--grain-weight must be a number in 0..=1000000 (0 = no grain term, 0.1 = the \
+                 default), got {}",
+                self.grain_weight
+            );
         }
         if !(self.allowance_mm.is_finite() && (0.0..=100.0).contains(&self.allowance_mm)) {
             bail!("--allowance-mm must be in 0..=100 mm, got {}", self.allowance_mm);

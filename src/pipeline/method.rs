@@ -5,7 +5,7 @@
 use super::job::Job;
 use anyhow::Result;
 use unseam_garment::Garment;
-use unseam_methods::{Method, Options, Outcome, Print, SeamMode, ShapeOptions};
+use unseam_methods::{FieldMethodOptions, Method, Options, Outcome, Print, SeamMode, ShapeOptions};
 use unseam_wallpaper::Group;
 
 /// The method `job.method` names, `auto` resolved for `group`.
@@ -13,11 +13,18 @@ pub fn resolve(job: &Job, group: &Group) -> Result<Method> {
     Ok(Method::resolve(&job.method, group.name)?)
 }
 
-/// The methods' options as the job sets them (only `shape`'s seam handling is a job setting;
-/// [`Job::check`] has refused anything but `transfer` and `fixed`).
+/// The methods' options as the job sets them (`shape`'s seam handling and `field`'s grain
+/// weight are job settings; [`Job::check`] has refused values out of range).
 pub fn options(job: &Job) -> Options {
     let seams = if job.seams == "fixed" { SeamMode::Fixed } else { SeamMode::Transfer };
-    Options { shape: ShapeOptions { seams, ..ShapeOptions::default() }, ..Options::default() }
+    Options {
+        shape: ShapeOptions { seams, ..ShapeOptions::default() },
+        field: FieldMethodOptions {
+            grain_weight: job.grain_weight,
+            ..FieldMethodOptions::default()
+        },
+        ..Options::default()
+    }
 }
 
 /// Run `method` on the garment for the print `group` at `tile_mm`.

@@ -11,7 +11,7 @@ pub mod method;
 pub mod outputs;
 pub mod progress;
 
-use anyhow::{Result, bail};
+use anyhow::{Context as _, Result, bail};
 use job::Job;
 use std::path::{Path, PathBuf};
 
@@ -81,6 +81,8 @@ pub fn run(job: &Job, job_file: Option<&Path>, out_dir: &Path, quiet: bool) -> R
         group: &group,
         tile: &tile,
         marks,
+        method_report: serde_json::to_string_pretty(&outcome.report)
+            .context("cannot write the method's report as JSON")?,
         out_dir: staged.dir(),
         warnings,
     };

@@ -2,7 +2,8 @@
 //! swaps it into OUTDIR when complete), each file atomically and recorded with its SHA-256 in
 //! the run's [`Manifest`]: `pieces/<name>.png` (print DPI, pHYs, sRGB, allowance, marks),
 //! `layout.pdf` + `layout.png`, `garment.obj` + `garment.mtl`, `garment.glb`, `preview.png`,
-//! `parameterization.json`, `garment.unseam.json`, `job.toml`, and the metrics engineer's
+//! `parameterization.json`, `garment.unseam.json`, `job.toml`, `method.json` (the method's own
+//! report), and the metrics'
 //! `report.json` + `report.html` (with strips and heat maps); `manifest.json` comes last, written
 //! by the commit.
 //!
@@ -95,6 +96,8 @@ pub struct Context<'a> {
     pub tile: &'a Tile,
     /// Marks overlay.
     pub marks: render::Marks,
+    /// The method's own report as JSON (`method.json`: its stages, integers, timings).
+    pub method_report: String,
     /// Folder to write into (the run's staging folder).
     pub out_dir: &'a Path,
     /// Warnings so far.
@@ -318,7 +321,7 @@ fn three_d_files(plan: &Plan, stages: &Stages) -> StageFiles {
     Ok((files, vec![s.end()]))
 }
 
-/// `preview.png`, `parameterization.json`, `garment.unseam.json` and `job.toml`.
+/// `preview.png`, `parameterization.json`, `garment.unseam.json`, `job.toml`, `method.json`.
 fn preview_files(plan: &Plan, stages: &Stages) -> StageFiles {
     let (ctx, out) = (plan.ctx, &plan.out);
     let mut files = Vec::new();
@@ -333,5 +336,6 @@ fn preview_files(plan: &Plan, stages: &Stages) -> StageFiles {
         out.put("garment.unseam.json", unseam_garment::write_native(ctx.garment).as_bytes())?,
     );
     files.push(out.put("job.toml", ctx.job.absolute().to_toml()?.as_bytes())?);
+    files.push(out.put("method.json", ctx.method_report.as_bytes())?);
     Ok((files, vec![s.end()]))
 }

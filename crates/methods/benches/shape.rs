@@ -70,6 +70,7 @@ fn bench(c: &mut Criterion) {
                 roles: &st.roles[p],
                 rigid: &st.rigid[p],
                 neumann: &st.neumann[p],
+                loads: &[],
             })
             .collect();
         let pieces: Vec<UntanglePiece<'_>> = (0..st.n_pieces)

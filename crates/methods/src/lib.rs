@@ -8,7 +8,9 @@
 //! - `shape`: p4/p4m/p4g by texture-space shape optimisation with seam transfer functions
 //!   (thesis ch. 5);
 //! - `crossfield`: p4/p4m/p4g by cross-field guided quadrangulation, one square tile per quad
-//!   (thesis ch. 6).
+//!   (thesis ch. 6);
+//! - `field`: p4/p4m/p4g along a garment-wide direction field aligned to each piece's grain, with
+//!   `shape`'s exact seam transfers (beyond the thesis: the print stays on grain).
 //!
 //! [`Method::auto_for`] picks the method for a group, [`Method::resolve`] reads a name (or
 //! `auto`). The [`Outcome`] carries the typed [`MethodWarning`]s (seams left discontinuous and
@@ -18,6 +20,7 @@
 
 mod crossfield;
 mod error;
+mod field;
 mod method;
 mod naive;
 mod report;
@@ -33,6 +36,11 @@ pub use report::MethodReport;
 pub use warning::{MethodWarning, SeamBreak};
 
 pub use naive::{NAIVE_GAP_MM, NaiveOptions};
+
+pub use field::{
+    FieldMethodError, FieldMethodOptions, FieldMethodReport, FieldPiece, REFERENCE_LENGTH_MM,
+    Singularity,
+};
 
 pub use sixfold::{
     MAX_BOUNDARY_ROUNDS, MAX_CALIBRATION_ROUNDS, SixfoldError, SixfoldOptions, SixfoldStats,

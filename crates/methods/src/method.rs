@@ -16,6 +16,7 @@
 
 use crate::crossfield::{self, CrossfieldOptions};
 use crate::error::MethodError;
+use crate::field::{self, FieldMethodOptions};
 use crate::naive::{self, NaiveOptions};
 use crate::report::MethodReport;
 use crate::shape::{self, ShapeOptions};
@@ -39,6 +40,8 @@ pub enum Method {
     Shape,
     /// Cross-field guided quadrangulation, one square tile per quad (p4, p4m, p4g; ch. 6).
     Crossfield,
+    /// Along a garment-wide direction field aligned to the grain, seams exact (p4, p4m, p4g).
+    Field,
 }
 
 /// The print a method lays out: its wallpaper group (with lattice) and the printed length of
@@ -62,6 +65,8 @@ pub struct Options {
     pub shape: ShapeOptions,
     /// Method `crossfield`.
     pub crossfield: CrossfieldOptions,
+    /// Method `field`.
+    pub field: FieldMethodOptions,
 }
 
 /// What a method produced.
@@ -78,7 +83,7 @@ pub struct Outcome {
 
 /// A method name that is none of [`Method::ALL`] nor `auto`.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown method '{name}'; expected one of: auto, naive, sixfold, shape, crossfield")]
+#[error("unknown method '{name}'; expected one of: auto, naive, sixfold, shape, crossfield, field")]
 pub struct UnknownMethod {
     /// The name given.
     pub name: String,
@@ -86,8 +91,8 @@ pub struct UnknownMethod {
 
 impl Method {
     /// Every method, in the order the documentation lists them.
-    pub const ALL: [Method; 4] =
-        [Method::Naive, Method::Sixfold, Method::Shape, Method::Crossfield];
+    pub const ALL: [Method; 5] =
+        [Method::Naive, Method::Sixfold, Method::Shape, Method::Crossfield, Method::Field];
 
     /// The name its parameterization records (one spelling for both, in `unseam-param`).
     pub fn method_name(self) -> unseam_param::MethodName {
@@ -96,6 +101,7 @@ impl Method {
             Method::Sixfold => unseam_param::MethodName::Sixfold,
             Method::Shape => unseam_param::MethodName::Shape,
             Method::Crossfield => unseam_param::MethodName::Crossfield,
+            Method::Field => unseam_param::MethodName::Field,
         }
     }
 
@@ -157,6 +163,14 @@ impl Method {
                     report: MethodReport::Crossfield(r.report),
                 })
             }
+            Method::Field => {
+                let r = field::field(garment, group, tile_mm, &opts.field)?;
+                Ok(Outcome {
+                    parameterization: r.parameterization,
+                    warnings: field::warnings(&r.report),
+                    report: MethodReport::Field(r.report),
+                })
+            }
         }
     }
 }
@@ -195,7 +209,7 @@ mod tests {
         assert_eq!(
             err.as_deref(),
             Some(
-                "unknown method 'magic'; expected one of: auto, naive, sixfold, shape, crossfield"
+                "unknown method 'magic'; expected one of: auto, naive, sixfold, shape, crossfield, field"
             )
         );
     }

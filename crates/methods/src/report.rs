@@ -2,6 +2,7 @@
 //! method (`{"method": "shape", …}` in JSON), each holding that method's own statistics.
 
 use crate::crossfield::CrossfieldReport;
+use crate::field::FieldMethodReport;
 use crate::shape::ShapeReport;
 use crate::sixfold::SixfoldStats;
 
@@ -17,4 +18,6 @@ pub enum MethodReport {
     Shape(ShapeReport),
     /// Method `crossfield`: per-piece patches, seam alignment, line groups, timings.
     Crossfield(CrossfieldReport),
+    /// Method `field`: the direction field (per-piece rotation, singularities), folds, timings.
+    Field(FieldMethodReport),
 }

@@ -60,6 +60,8 @@ pub enum SeamBreak {
     /// Method `crossfield`: the right-to-wrong seams ask a piece to be printed mirrored and not
     /// mirrored at once (they close a cycle of odd length).
     ConflictingMirrorings,
+    /// The garment marks the seam `match: free`: not matched, as asked.
+    Free,
 }
 
 /// The groups with the same rotations as `group` and reflections too, for advice.
@@ -100,6 +102,7 @@ impl fmt::Display for SeamBreak {
                 "{RIGHT_TO_WRONG}, and the print cannot be mirrored there (the mirrorings \
                  conflict)"
             ),
+            SeamBreak::Free => write!(f, "the garment marks it `match: free`; not matched"),
         }
     }
 }

@@ -18,12 +18,19 @@ pub enum MethodName {
     Shape,
     /// Cross-field quad layout with integer tiles per patch (p4, p4m, p4g).
     Crossfield,
+    /// Along a garment-wide direction field aligned to the grain (p4, p4m, p4g).
+    Field,
 }
 
 impl MethodName {
     /// Every method, in the order the documentation lists them.
-    pub const ALL: [MethodName; 4] =
-        [MethodName::Naive, MethodName::Sixfold, MethodName::Shape, MethodName::Crossfield];
+    pub const ALL: [MethodName; 5] = [
+        MethodName::Naive,
+        MethodName::Sixfold,
+        MethodName::Shape,
+        MethodName::Crossfield,
+        MethodName::Field,
+    ];
 
     /// The lower-case name, as written in `parameterization.json` and accepted by `--method`.
     pub fn as_str(self) -> &'static str {
@@ -32,6 +39,7 @@ impl MethodName {
             MethodName::Sixfold => "sixfold",
             MethodName::Shape => "shape",
             MethodName::Crossfield => "crossfield",
+            MethodName::Field => "field",
         }
     }
 }

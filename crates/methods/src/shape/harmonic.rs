@@ -76,6 +76,9 @@ pub struct PieceSystem<'a> {
     pub rigid: &'a [Point],
     /// Vertices with a natural (Neumann) boundary condition.
     pub neumann: &'a [bool],
+    /// Extra loads g_i, one per vertex, or empty for none: the linear term of a Poisson problem
+    /// Σ_t A_t |∇u − F_t|² (method `field`'s target frames); ignored on fixed vertices.
+    pub loads: &'a [Vec2],
 }
 
 /// A piece translated into the solver's terms.
@@ -122,6 +125,9 @@ fn solver_piece(p: &PieceSystem<'_>, fixed: &mut Vec<Point>) -> Result<SolverPie
             Role::Unknown { index, map } => {
                 if p.neumann[i] {
                     loads.push((i as u32, flux[i]));
+                }
+                if let Some(&g) = p.loads.get(i) {
+                    loads.push((i as u32, g));
                 }
                 SolverRole::Shared { unknown: *index, transfer: affine(map) }
             }

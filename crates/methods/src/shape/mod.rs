@@ -50,7 +50,7 @@ pub(crate) mod untangle;
 
 pub use boundary::SeamCurve;
 pub use error::ShapeError;
-pub use harmonic::{PieceSystem, Role, TransferSystem, vertex_uv};
+pub use harmonic::{HarmonicError, PieceSystem, Role, TransferSystem, vertex_uv};
 pub use lattice_search::{SearchBudget, Solver};
 pub use options::{FreeBoundary, SeamMode, ShapeOptions};
 pub use report::{ShapeReport, ShapeResult, StageInputs, UnmatchedSeam};
@@ -197,6 +197,7 @@ fn solve_harmonic(
             roles: &roles.roles[p],
             rigid: &rigid[p],
             neumann: &roles.neumann[p],
+            loads: &[],
         })
         .collect();
     let sys = TransferSystem::new(&systems, roles.n_unknowns)

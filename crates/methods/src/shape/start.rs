@@ -58,6 +58,9 @@ pub(crate) struct Start<'a> {
     pub mesh: &'a GarmentMesh,
     pub samples: Vec<Vec<SegmentSamples>>,
     pub tile_mm: f64,
+    /// A start map other than xy / tile_mm, per piece and vertex (method `field`: each piece's
+    /// own map following the direction field).
+    pub given: Option<Vec<Vec<Point>>>,
 }
 
 impl<'a> Start<'a> {
@@ -68,12 +71,25 @@ impl<'a> Start<'a> {
             .zip(&mesh.pieces)
             .map(|(p, m)| segment_samples(m, p.boundary.len()))
             .collect();
-        Start { mesh, samples, tile_mm }
+        Start { mesh, samples, tile_mm, given: None }
     }
 
-    /// Start uv of vertex `v` of piece `p`: xy / tile_mm.
+    /// The start with a given map per piece and vertex (pattern units) instead of xy / tile_mm.
+    pub fn with_map(
+        garment: &Garment,
+        mesh: &'a GarmentMesh,
+        tile_mm: f64,
+        map: Vec<Vec<Point>>,
+    ) -> Start<'a> {
+        Start { given: Some(map), ..Start::new(garment, mesh, tile_mm) }
+    }
+
+    /// Start uv of vertex `v` of piece `p`: xy / tile_mm, or the given map.
     pub fn uv0(&self, p: usize, v: usize) -> Point {
-        (self.mesh.pieces[p].vertices[v].to_vec2() / self.tile_mm).to_point()
+        match &self.given {
+            Some(map) => map[p][v],
+            None => (self.mesh.pieces[p].vertices[v].to_vec2() / self.tile_mm).to_point(),
+        }
     }
 
     /// Start uv of the start corner of segment `seg`.

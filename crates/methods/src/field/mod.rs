@@ -1,0 +1,417 @@
+//! Method `field`: the designer's print on a sewn garment — a garment-wide direction field aligned
+//! to each piece's grain, and a seamless parameterization that follows it (for p4, p4m and p4g
+//! prints; issue-level design in docs/field.md).
+//!
+//! The thesis's ch. 5 (`shape`) fixes one rotation per piece by synchronising the seams alone and
+//! lets a harmonic map absorb the rest: nothing ties a piece to its grain or a left piece to its
+//! right, so whole pieces turn. Here the rotation comes from the garment instead:
+//! 1. [`sewn`]: the sewn garment as one surface — every piece's triangles, joined across seams
+//!    by the seam's sample correspondence, with the rotation between the pieces' coordinates;
+//! 2. [`rosy`]: the smoothest 4-direction field on it with a grain term (Knöppel et al. 2013):
+//!    one sparse solve; singularities appear where the sewn shape needs them ([`singularity`]);
+//! 3. [`frames`]: the field combed per piece into the print's rotation ψ per face, the target
+//!    frame R(−ψ)/tile_mm per face, and each piece's own map u*_P following it (a Poisson solve);
+//! 4. `shape`'s integer stages on that start: each seam's transfer (a quarter turn or mirror,
+//!    snapped from the two sides' chords under u*, plus an exact integer translation), corners
+//!    placed on the lattice, seam samples one shared unknown through the transfer;
+//! 5. one garment-wide Poisson solve, Σ_f A_f |∇u − F_f|², seams exact by construction (the same
+//!    Dirichlet solver with loads), then `shape`'s foldover-free untangling if it folds.
+//!
+//! Invariants: as `shape` — every joined seam exact to rounding under a symmetry of the print,
+//! every pattern triangle counter-clockwise or [`FieldMethodError`]; and the field is a deterministic
+//! function of the garment, so mirror-image pieces get mirror-image prints.
+
+// The linear algebra here is written with indices exactly as in the formulas it implements.
+#![allow(clippy::needless_range_loop)]
+
+pub(crate) mod frames;
+pub(crate) mod rosy;
+pub(crate) mod rotation_bound;
+pub(crate) mod sewn;
+pub(crate) mod singularity;
+
+pub use singularity::Singularity;
+
+use crate::shape::{self, PieceSystem, SearchBudget, ShapeError, TransferSystem, place_corners};
+use crate::shape::{boundary_positions, corners, folds, roles, start};
+use crate::warning::MethodWarning;
+use rayon::prelude::*;
+use std::time::Instant;
+use unseam_garment::{Garment, SeamMatch};
+use unseam_geom::{Point, Vec2};
+use unseam_mesh::{GarmentMesh, MeshOptions, mesh_garment};
+use unseam_param::{MethodName, Parameterization, PieceParam};
+use unseam_wallpaper::{Group, GroupName};
+
+/// The length over which the grain term and the field's smoothness balance at `grain_weight` 1:
+/// λ = grain_weight / REFERENCE_LENGTH_MM².
+pub const REFERENCE_LENGTH_MM: f64 = 100.0;
+
+/// How strongly the field keeps each piece's target rotation (the rotation-only optimum): the
+/// field's alignment weight is FIELD_ALIGNMENT / REFERENCE_LENGTH_MM² per mm², so it leaves the
+/// target over about [`REFERENCE_LENGTH_MM`] where the rigid rotations leave the seams turned.
+pub const FIELD_ALIGNMENT: f64 = 1.0;
+
+/// The default [`FieldMethodOptions::grain_weight`].
+pub const DEFAULT_GRAIN_WEIGHT: f64 = 0.1;
+
+/// Options of method `field`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldMethodOptions {
+    /// Weight of the grain term in the rotation-only problem (0 = none: the pieces turn as the
+    /// seams alone say, as in `shape`, the grain only fixing the common gauge; default 0.1: a
+    /// piece of 0.1 m² pulls to its grain like 100 mm of seam pulls to continuity; larger keeps
+    /// pieces nearer their grain and leaves more turning for the field to absorb as twist).
+    pub grain_weight: f64,
+    /// Meshing options (default 5 mm, 28°).
+    pub mesh: MeshOptions,
+    /// Integer-search budget of the corner stage.
+    pub budget: SearchBudget,
+    /// Return a folded map instead of failing (for measuring; default false).
+    pub allow_folds: bool,
+}
+
+impl Default for FieldMethodOptions {
+    fn default() -> Self {
+        FieldMethodOptions {
+            grain_weight: DEFAULT_GRAIN_WEIGHT,
+            mesh: MeshOptions::default(),
+            budget: SearchBudget::default(),
+            allow_folds: false,
+        }
+    }
+}
+
+/// Why method `field` failed: its stages are `shape`'s, and so are their errors.
+pub type FieldMethodError = ShapeError;
+
+/// Per piece: the print's rotation the field asks for.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FieldPiece {
+    /// Piece name.
+    pub piece: String,
+    /// Area-weighted mean of the combed field against the grain, degrees.
+    pub rotation_deg: f64,
+    /// p95 of |ψ − mean| over the piece, degrees.
+    pub spread_deg: f64,
+}
+
+/// What method `field` did.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FieldMethodReport {
+    /// The symmetry order of the field (4).
+    pub n: u32,
+    /// The grain weight used.
+    pub grain_weight: f64,
+    /// Faces (triangles) of the sewn garment.
+    pub faces: usize,
+    /// Dual edges across seams.
+    pub seam_edges: usize,
+    /// Per piece, the field's rotation.
+    pub pieces: Vec<FieldPiece>,
+    /// Per piece, the rotation against the grain the geometry forces on rigid pieces when every
+    /// joined seam holds (the rotation-only optimum with the grain term), degrees.
+    pub forced_rotation_deg: Vec<f64>,
+    /// The field's singular vertices (index m/n).
+    pub singularities: Vec<Singularity>,
+    /// Σ m over the singularities.
+    pub index_sum: i64,
+    /// Seams not joined (`match: free`, or right-to-wrong under p4).
+    pub unmatched_seams: Vec<shape::UnmatchedSeam>,
+    /// Folded triangles after the Poisson solve, before untangling.
+    pub folds_first_solve: usize,
+    /// Folded triangles left.
+    pub folds_final: usize,
+    /// Largest move of a corner from its own map to its place on the lattice, mm.
+    pub max_corner_move_mm: f64,
+    /// Seconds for the field, the per-piece maps, the garment solve, untangling.
+    pub seconds: [f64; 4],
+}
+
+/// Method `field`'s answer.
+#[derive(Debug, Clone)]
+pub struct FieldMethodResult {
+    /// The parameterization.
+    pub parameterization: Parameterization,
+    /// What happened.
+    pub report: FieldMethodReport,
+}
+
+fn check_inputs(group: &Group, tile_mm: f64) -> Result<(), FieldMethodError> {
+    if !matches!(group.name, GroupName::P4 | GroupName::P4m | GroupName::P4g) {
+        return Err(ShapeError::UnsupportedGroup(group.name));
+    }
+    if !(tile_mm.is_finite() && tile_mm > 0.0) {
+        return Err(ShapeError::TileSize(tile_mm));
+    }
+    Ok(())
+}
+
+/// The garment with `free` seams left out: they are not sewn for the field nor matched.
+fn sewn_garment(garment: &Garment) -> Garment {
+    let mut g = garment.clone();
+    g.seams.retain(|s| s.matching != SeamMatch::Free);
+    g
+}
+
+/// Run the method on a garment.
+pub fn field(
+    garment: &Garment,
+    group: &Group,
+    tile_mm: f64,
+    opts: &FieldMethodOptions,
+) -> Result<FieldMethodResult, FieldMethodError> {
+    check_inputs(group, tile_mm)?;
+    if !(opts.grain_weight.is_finite() && opts.grain_weight >= 0.0) {
+        return Err(ShapeError::TileSize(f64::NAN));
+    }
+    let mesh = mesh_garment(garment, &opts.mesh)
+        .map_err(|source| ShapeError::Mesh { garment: garment.name.clone(), source })?;
+    field_on_mesh(garment, &mesh, group, tile_mm, opts)
+}
+
+/// The field stage: faces' grain, the solve, the combing. Returns ψ per face and the report's
+/// field part.
+struct FieldStage {
+    psi: Vec<f64>,
+    pieces: Vec<FieldPiece>,
+    singularities: Vec<Singularity>,
+    faces: usize,
+    seam_edges: usize,
+}
+
+fn field_stage(
+    garment: &Garment,
+    mesh: &GarmentMesh,
+    target: &[f64],
+) -> Result<FieldStage, FieldMethodError> {
+    let dual = sewn::sew(garment, mesh);
+    let grain: Vec<f64> = dual.piece_of.iter().map(|&p| target[p]).collect();
+    let lambda = FIELD_ALIGNMENT / (REFERENCE_LENGTH_MM * REFERENCE_LENGTH_MM);
+    let rosy = rosy::solve_field(&dual, 4, &grain, lambda).map_err(|e| ShapeError::Harmonic {
+        garment: garment.name.clone(),
+        source: shape::HarmonicError::Factor(format!("direction field: {e}")),
+    })?;
+    let counts: Vec<usize> = mesh.pieces.iter().map(|p| p.triangles.len()).collect();
+    let psi = frames::comb(&dual, &rosy, &grain, &counts);
+    let singularities = singularity::singularities(garment, mesh, &dual, &rosy);
+    let pieces = garment
+        .pieces
+        .iter()
+        .enumerate()
+        .map(|(p, piece)| piece_rotation(&piece.name, &psi, &dual, p, piece.grain_angle()))
+        .collect();
+    let seam_edges = dual.edges.iter().filter(|e| e.seam.is_some()).count();
+    Ok(FieldStage { psi, pieces, singularities, faces: dual.faces(), seam_edges })
+}
+
+/// A piece's mean field rotation against its grain and the spread.
+fn piece_rotation(
+    name: &str,
+    psi: &[f64],
+    dual: &sewn::SewnDual,
+    p: usize,
+    grain: f64,
+) -> FieldPiece {
+    let faces: Vec<usize> = (0..dual.faces()).filter(|&f| dual.piece_of[f] == p).collect();
+    let area: f64 = faces.iter().map(|&f| dual.area[f]).sum();
+    let mean = if area > 0.0 {
+        faces.iter().map(|&f| dual.area[f] * psi[f]).sum::<f64>() / area
+    } else {
+        grain
+    };
+    let mut dev: Vec<(f64, f64)> =
+        faces.iter().map(|&f| ((psi[f] - mean).abs(), dual.area[f])).collect();
+    dev.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut acc = 0.0;
+    let mut spread = 0.0;
+    for (d, a) in dev {
+        acc += a;
+        spread = d;
+        if acc >= 0.95 * area {
+            break;
+        }
+    }
+    FieldPiece {
+        piece: name.to_string(),
+        rotation_deg: rotation_bound::wrap_quarter_deg((mean - grain).to_degrees()),
+        spread_deg: spread.to_degrees(),
+    }
+}
+
+/// Run the method on a garment already meshed by [`mesh_garment`].
+pub fn field_on_mesh(
+    garment: &Garment,
+    mesh: &GarmentMesh,
+    group: &Group,
+    tile_mm: f64,
+    opts: &FieldMethodOptions,
+) -> Result<FieldMethodResult, FieldMethodError> {
+    check_inputs(group, tile_mm)?;
+    let sewn = sewn_garment(garment);
+    let mut seconds = [0.0; 4];
+    let t = Instant::now();
+    // The rotation the geometry forces on rigid pieces: the field's target per piece.
+    let st0 = start::Start::new(&sewn, mesh, tile_mm);
+    let (used, mut unmatched) = start::choose_seams(&sewn, group, &st0)?;
+    let bound = rotation_bound::rotation_bound(&sewn, &used, &st0, opts.grain_weight, opts.budget);
+    let target: Vec<f64> = bound.theta.iter().map(|t| -t).collect();
+    let fs = field_stage(&sewn, mesh, &target)?;
+    seconds[0] = t.elapsed().as_secs_f64();
+    // Per piece: the faces' ψ, the Poisson loads, the own map u*_P.
+    let t = Instant::now();
+    let np = garment.pieces.len();
+    let mut base = 0usize;
+    let mut psi_of: Vec<&[f64]> = Vec::with_capacity(np);
+    for pm in &mesh.pieces {
+        psi_of.push(&fs.psi[base..base + pm.triangles.len()]);
+        base += pm.triangles.len();
+    }
+    let own: Vec<Vec<Point>> = (0..np)
+        .into_par_iter()
+        .map(|p| frames::own_map(&mesh.pieces[p], psi_of[p], tile_mm))
+        .collect::<Result<_, _>>()
+        .map_err(|e| ShapeError::Harmonic {
+            garment: garment.name.clone(),
+            source: shape::HarmonicError::Factor(format!("a piece's own map: {e}")),
+        })?;
+    let loads: Vec<Vec<Vec2>> =
+        (0..np).map(|p| frames::loads(&mesh.pieces[p], psi_of[p], tile_mm)).collect();
+    seconds[1] = t.elapsed().as_secs_f64();
+    // The integer stages of `shape` on that start (every piece's rotation is in u*).
+    let st = start::Start::with_map(&sewn, mesh, tile_mm, own);
+    unmatched.extend(free_seams(garment));
+    let theta = vec![0.0; np];
+    let table = corners::CornerTable::new(&sewn, &st, &theta);
+    let links = corners::seam_links(&used, &st, &theta, &table, group);
+    let placed = place_corners(&table.rho, &table.piece_of, np, &links, opts.budget)
+        .map_err(|source| ShapeError::Corners { garment: garment.name.clone(), source })?;
+    let rigid = corners::rigid_placement(&st, &theta, &placed);
+    let max_corner_move_mm = corners::max_corner_move_mm(&table, &placed, tile_mm);
+    let boundary = boundary_positions::place_boundary(
+        &st,
+        &used,
+        &table,
+        &placed,
+        &rigid,
+        shape::SeamCurve::default(),
+    );
+    let t = Instant::now();
+    let mut roles = roles::assign_roles(
+        mesh,
+        &boundary,
+        &placed.transfers,
+        shape::FreeBoundary::Natural,
+        shape::SeamMode::Transfer,
+    );
+    // The loads replace the natural boundary terms (they include them).
+    for nm in &mut roles.neumann {
+        nm.iter_mut().for_each(|b| *b = false);
+    }
+    let mut x = solve_poisson(garment, mesh, &roles, &rigid, &loads)?;
+    seconds[2] = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let flips_boundary = folds::boundary_corner_violations(mesh, &rigid, &boundary.bnd);
+    let untangled = folds::untangle_folds(mesh, &roles, &mut x, tile_mm, flips_boundary);
+    seconds[3] = t.elapsed().as_secs_f64();
+    let folds_final: usize = untangled.folds.iter().sum();
+    if folds_final > 0 && !opts.allow_folds {
+        let (worst, &in_piece) =
+            untangled.folds.iter().enumerate().max_by_key(|(_, c)| **c).unwrap_or((0, &0));
+        return Err(ShapeError::Folded {
+            garment: garment.name.clone(),
+            count: folds_final,
+            piece: garment.pieces[worst].name.clone(),
+            in_piece,
+        });
+    }
+    let parameterization = parameterization(garment, mesh, group, tile_mm, &untangled.uv)?;
+    let index_sum = fs.singularities.iter().map(|s| s.m).sum();
+    let report = FieldMethodReport {
+        n: 4,
+        grain_weight: opts.grain_weight,
+        faces: fs.faces,
+        seam_edges: fs.seam_edges,
+        pieces: fs.pieces,
+        forced_rotation_deg: bound.against_grain_deg,
+        singularities: fs.singularities,
+        index_sum,
+        unmatched_seams: unmatched,
+        folds_first_solve: untangled.folds_first_solve,
+        folds_final,
+        max_corner_move_mm,
+        seconds,
+    };
+    Ok(FieldMethodResult { parameterization, report })
+}
+
+/// The seams left out because the garment says `match: free`.
+fn free_seams(garment: &Garment) -> Vec<shape::UnmatchedSeam> {
+    garment
+        .seams
+        .iter()
+        .filter(|s| s.matching == SeamMatch::Free)
+        .map(|s| shape::UnmatchedSeam {
+            a: garment.segment_name(s.a),
+            b: garment.segment_name(s.b),
+            why: crate::warning::SeamBreak::Free,
+        })
+        .collect()
+}
+
+/// Assemble, factorise and solve the garment-wide Poisson system.
+fn solve_poisson(
+    garment: &Garment,
+    mesh: &GarmentMesh,
+    roles: &roles::Roles,
+    rigid: &[Vec<Point>],
+    loads: &[Vec<Vec2>],
+) -> Result<Vec<Point>, FieldMethodError> {
+    let systems: Vec<PieceSystem<'_>> = (0..garment.pieces.len())
+        .map(|p| PieceSystem {
+            name: &garment.pieces[p].name,
+            mesh: &mesh.pieces[p],
+            roles: &roles.roles[p],
+            rigid: &rigid[p],
+            neumann: &roles.neumann[p],
+            loads: &loads[p],
+        })
+        .collect();
+    let sys = TransferSystem::new(&systems, roles.n_unknowns)
+        .map_err(|source| ShapeError::Harmonic { garment: garment.name.clone(), source })?;
+    Ok(sys.solve())
+}
+
+/// The common parameterization: the mesh as it is, each corner's pattern point from `uv`.
+fn parameterization(
+    garment: &Garment,
+    mesh: &GarmentMesh,
+    group: &Group,
+    tile_mm: f64,
+    uv: &[Vec<Point>],
+) -> Result<Parameterization, FieldMethodError> {
+    let pieces = (0..garment.pieces.len())
+        .map(|p| {
+            let pm = &mesh.pieces[p];
+            PieceParam::new(
+                garment.pieces[p].name.clone(),
+                pm.vertices.clone(),
+                pm.triangles.clone(),
+                pm.triangles.iter().map(|t| t.map(|i| uv[p][i as usize])).collect(),
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Parameterization::new(MethodName::Field, group.name, group.lattice, tile_mm, pieces)?)
+}
+
+/// The seams `field` left discontinuous, as warnings.
+pub(crate) fn warnings(report: &FieldMethodReport) -> Vec<MethodWarning> {
+    report
+        .unmatched_seams
+        .iter()
+        .map(|u| MethodWarning::SeamNotContinuous {
+            seam: format!("{} ~ {}", u.a, u.b),
+            why: u.why,
+        })
+        .collect()
+}

@@ -1,0 +1,91 @@
+//! The rotation the geometry forces: the best rigid turn of every piece when every joined seam
+//! must hold, with a grain term and mirror pairs tied — the "rotation-only problem" whose optimum
+//! bounds how far any seam-continuous print must turn a piece off its grain.
+//!
+//! Minimise over piece rotations θ (pattern space, uv = R(θ)·xy/tile, so the print turns by −θ
+//! on the fabric) and integers:
+//!
+//!   Σ_seams w_s (θ_a − σ_s θ_b + β_s − 90° d_s)²                       (eq. 5.2, `shape`)
+//! + Σ_pieces g_p (θ_p − θ_grain + γ_p − 90° k_p)²                       (grain: print up = grain)
+//! + Σ_pairs  m (θ_l + θ_r + γ_l + γ_r − 90° e)²                          (mirror pair: ρ_l = −ρ_r)
+//!
+//! with γ_p the piece's grain angle, g_p = grain_weight · A_p / REFERENCE_LENGTH_MM (mm, like the
+//! seam lengths w_s), θ_grain a virtual piece that carries the gauge (subtracted afterwards), and
+//! m ten times the largest seam weight. It is solved exactly by `shape`'s rotation
+//! synchronisation (the grain and mirror terms are edges to the virtual piece and reflecting
+//! edges between the pair), so the integers k_p and e are exact too.
+//!
+//! Invariants: with grain_weight > 0 the result does not depend on the order of the pieces (the
+//! gauge is the grain's); the reported rotation against the grain is wrapped to (−45°, 45°].
+
+use super::REFERENCE_LENGTH_MM;
+use crate::shape::start::{self, Start, UsedSeam};
+use crate::shape::{RotationEdge, SearchBudget, sync_rotations};
+use unseam_garment::Garment;
+
+/// Every piece's rotation θ_p (pattern space, radians) and the rotation of its print against
+/// its grain in degrees, wrapped to (−45°, 45°].
+pub(crate) struct RotationBound {
+    pub theta: Vec<f64>,
+    pub against_grain_deg: Vec<f64>,
+}
+
+/// The mirror pairs by index: (piece, the piece it mirrors).
+pub(crate) fn mirror_pairs(garment: &Garment) -> Vec<(usize, usize)> {
+    garment
+        .pieces
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| {
+            let m = p.mirror_of.as_ref()?;
+            garment.pieces.iter().position(|q| &q.name == m).map(|j| (i, j))
+        })
+        .collect()
+}
+
+/// Wrap an angle in degrees to (−45°, 45°].
+pub(crate) fn wrap_quarter_deg(a: f64) -> f64 {
+    let r = (a + 45.0).rem_euclid(90.0) - 45.0;
+    if r == -45.0 { 45.0 } else { r }
+}
+
+/// Solve the rotation-only problem.
+pub(crate) fn rotation_bound(
+    garment: &Garment,
+    used: &[UsedSeam],
+    start: &Start<'_>,
+    grain_weight: f64,
+    budget: SearchBudget,
+) -> RotationBound {
+    let np = garment.pieces.len();
+    let mut edges = start::rotation_edges(garment, used, start);
+    let max_w = edges.iter().map(|e| e.weight).fold(0.0, f64::max).max(1.0);
+    let virtual_piece = np;
+    // With no grain term the gauge still comes from the grain, at a negligible weight.
+    let gw = if grain_weight > 0.0 { grain_weight } else { 1e-9 };
+    for (p, piece) in garment.pieces.iter().enumerate() {
+        edges.push(RotationEdge {
+            a: p,
+            b: virtual_piece,
+            reflect: false,
+            beta: piece.grain_angle(),
+            weight: gw * piece.area() / REFERENCE_LENGTH_MM,
+        });
+    }
+    for (l, r) in mirror_pairs(garment) {
+        edges.push(RotationEdge {
+            a: l,
+            b: r,
+            reflect: true,
+            beta: garment.pieces[l].grain_angle() + garment.pieces[r].grain_angle(),
+            weight: 10.0 * max_w,
+        });
+    }
+    let sync = sync_rotations(np + 1, &edges, budget);
+    let gauge = sync.theta[virtual_piece];
+    let theta: Vec<f64> = (0..np).map(|p| sync.theta[p] - gauge).collect();
+    let against_grain_deg = (0..np)
+        .map(|p| wrap_quarter_deg((-theta[p] - garment.pieces[p].grain_angle()).to_degrees()))
+        .collect();
+    RotationBound { theta, against_grain_deg }
+}

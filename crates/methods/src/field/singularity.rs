@@ -1,0 +1,165 @@
+//! The field's singularities: the index of every vertex inside the sewn garment (not on its
+//! open boundary), from the field's turning round the vertex's one-ring and the vertex's angle
+//! defect (Crane, Desbrun & Schröder 2010, §3; Knöppel et al. 2013, eq. 4):
+//!
+//!   m_v = (n·K_v + Σ_ring δ_e) / 2π,   δ_e = wrap(arg u_next − arg(M_e u_prev)) ∈ (−π, π],
+//!
+//! K_v = 2π − Σ corner angles at v (over every piece the vertex is on; 0 inside a piece), the
+//! ring walked counter-clockwise. m_v is an integer by construction; the vertex's index is m_v/n
+//! (±¼ at a cross field's cones). A seam vertex is one vertex of the sewn garment: its corners in
+//! every piece are gathered by the seam's sample correspondence.
+//!
+//! Invariants: every reported m_v is within 1e-6 of an integer, or the ring is reported as not
+//! closed (a bookkeeping error, never expected); vertices on the sewn garment's boundary and at
+//! right-to-wrong seams (no orientation round them) get no index.
+
+use super::rosy::{RosyField, power_map};
+use super::sewn::{SewnDual, Transport};
+use std::f64::consts::{PI, TAU};
+use unseam_garment::Garment;
+use unseam_geom::Point;
+use unseam_mesh::GarmentMesh;
+
+/// One singular vertex.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Singularity {
+    /// Piece of the first corner found.
+    pub piece: String,
+    /// Its position in that piece, mm.
+    pub at_mm: [f64; 2],
+    /// m_v: the index is m_v / n.
+    pub m: i64,
+    /// True when the vertex is on a seam.
+    pub on_seam: bool,
+}
+
+/// Union-find over (piece, vertex) slots.
+struct Classes {
+    parent: Vec<usize>,
+}
+
+impl Classes {
+    fn find(&mut self, mut i: usize) -> usize {
+        while self.parent[i] != i {
+            self.parent[i] = self.parent[self.parent[i]];
+            i = self.parent[i];
+        }
+        i
+    }
+    fn join(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra != rb {
+            let (lo, hi) = (ra.min(rb), ra.max(rb));
+            self.parent[hi] = lo;
+        }
+    }
+}
+
+fn wrap(a: f64) -> f64 {
+    let r = a.rem_euclid(TAU);
+    if r > PI { r - TAU } else { r }
+}
+
+fn arg(p: unseam_geom::Vec2) -> f64 {
+    p.y.atan2(p.x)
+}
+
+fn corner_angle(a: Point, b: Point, c: Point) -> f64 {
+    let (u, v) = (b - a, c - a);
+    u.cross(v).atan2(u.dot(v)).abs()
+}
+
+/// Every vertex of the sewn garment with a non-zero index, in vertex order of the first piece
+/// holding it.
+pub(crate) fn singularities(
+    garment: &Garment,
+    mesh: &GarmentMesh,
+    dual: &SewnDual,
+    field: &RosyField,
+) -> Vec<Singularity> {
+    let mut vbase = Vec::with_capacity(mesh.pieces.len());
+    let mut total = 0usize;
+    for pm in &mesh.pieces {
+        vbase.push(total);
+        total += pm.vertices.len();
+    }
+    let mut classes = Classes { parent: (0..total).collect() };
+    // Seam samples are one vertex: sample k of side a meets sample ne − k of side b.
+    for seam in &garment.seams {
+        let ends = |p: usize, seg: usize| -> Vec<usize> {
+            let pm = &mesh.pieces[p];
+            let nb = pm.boundary.len();
+            let first = pm.boundary.iter().position(|b| b.segment == seg && b.s == 0.0);
+            let count = pm.boundary.iter().filter(|b| b.segment == seg).count();
+            first.map_or(Vec::new(), |f| (0..=count).map(|k| vbase[p] + (f + k) % nb).collect())
+        };
+        let (a, b) = (ends(seam.a.piece, seam.a.segment), ends(seam.b.piece, seam.b.segment));
+        if a.len() != b.len() {
+            continue;
+        }
+        let m = a.len();
+        for k in 0..m {
+            let kb = if seam.same_direction { k } else { m - 1 - k };
+            classes.join(a[k], b[kb]);
+        }
+    }
+    // Per class: Σ δ over its corners, Σ corner angles, open or not.
+    let mut delta = vec![0.0f64; total];
+    let mut angles = vec![0.0f64; total];
+    let mut open = vec![false; total];
+    let mut on_seam = vec![false; total];
+    let n = field.n as f64;
+    for (p, pm) in mesh.pieces.iter().enumerate() {
+        for (k, &t) in pm.triangles.iter().enumerate() {
+            let f = dual.base[p] + k;
+            for c in 0..3 {
+                let (v, next, prev) = (t[c], t[(c + 1) % 3], t[(c + 2) % 3]);
+                let root = classes.find(vbase[p] + v as usize);
+                let [a, b, cc] = [v, next, prev].map(|i| pm.vertices[i as usize]);
+                angles[root] += corner_angle(a, b, cc);
+                match dual.crossing.get(&(p, prev, v)) {
+                    None => open[root] = true,
+                    Some(&(e, f_is_a)) => {
+                        let edge = dual.edges[e];
+                        if matches!(edge.transport, Transport::Reflect(_)) {
+                            open[root] = true;
+                            continue;
+                        }
+                        if edge.seam.is_some() {
+                            on_seam[root] = true;
+                        }
+                        let g = if f_is_a { edge.b } else { edge.a };
+                        // u_g read in f's piece: M u_g when f is side a, M⁻¹ u_g otherwise.
+                        let m = power_map(edge.transport, field.n);
+                        let seen = if f_is_a {
+                            m * field.u[g].to_point()
+                        } else {
+                            m.inverse() * field.u[g].to_point()
+                        };
+                        delta[root] += wrap(arg(seen.to_vec2()) - arg(field.u[f]));
+                    }
+                }
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for (p, pm) in mesh.pieces.iter().enumerate() {
+        for (v, at) in pm.vertices.iter().enumerate() {
+            let slot = vbase[p] + v;
+            if classes.find(slot) != slot || open[slot] {
+                continue;
+            }
+            let m = (n * (TAU - angles[slot]) + delta[slot]) / TAU;
+            let mi = m.round() as i64;
+            if mi != 0 {
+                out.push(Singularity {
+                    piece: garment.pieces[p].name.clone(),
+                    at_mm: [at.x, at.y],
+                    m: mi,
+                    on_seam: on_seam[slot],
+                });
+            }
+        }
+    }
+    out
+}
