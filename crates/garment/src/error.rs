@@ -577,6 +577,18 @@ pub enum Warning {
         /// Its length (mm).
         length: f64,
     },
+    /// Two pieces named as a left/right pair whose shapes are not mirror images: no
+    /// `mirror_of` is set (GarmentCode import).
+    MirrorPairRejected {
+        /// Source name.
+        file: String,
+        /// The left piece.
+        left: String,
+        /// The right piece.
+        right: String,
+        /// What differs.
+        problem: String,
+    },
 }
 
 impl fmt::Display for Warning {
@@ -595,6 +607,11 @@ impl fmt::Display for Warning {
                 "{file}: piece '{piece}', segment '{segment}': the segment is only {} mm long; \
                  meshing will place vertices very close together there",
                 Mm(*length)
+            ),
+            Warning::MirrorPairRejected { file, left, right, problem } => write!(
+                f,
+                "{file}: pieces '{left}' and '{right}' are named as a left/right pair, but \
+                 {problem}; they are not treated as mirror images"
             ),
         }
     }

@@ -17,12 +17,15 @@ mod error;
 mod garment;
 mod garmentcode;
 mod json_path;
+pub mod limb;
 mod load;
+mod mirror;
 mod names;
 mod native;
 mod orient;
 mod piece;
 mod seam;
+pub mod seam_roles;
 mod segment;
 mod validate;
 
@@ -31,11 +34,16 @@ pub use error::{At, GarmentError, Mm, Num, SeamLabel, SeamList, Warning};
 pub use garment::Garment;
 pub use garmentcode::{ARC_TOLERANCE_MM, CircleArc, EdgeShape, import_garmentcode};
 pub use load::{Format, Loaded, MAX_GARMENT_FILE_BYTES, detect_format, load_garment, load_text};
+pub use mirror::{
+    MIRROR_TOLERANCE_MM, MirrorFit, MirrorMismatch, find_mirror_pairs, mirror_fit,
+    mirror_name_partner, pair_mirrors,
+};
 pub use names::is_valid_name;
 pub use native::{CLOSE_SNAP_MM, FORMAT_VERSION, mm_per_unit, read_native, write_native};
 pub use orient::{orient, remap_reversed, reverse_loop};
 pub use piece::{DEFAULT_GRAIN, Piece, Placement};
 pub use seam::{Seam, SeamMatch, SegmentRef};
+pub use seam_roles::{MatchMode, PieceRole, SeamRole, piece_roles, seam_matches, seam_roles};
 pub use segment::{ARCLEN_ACCURACY_MM, Curve, Segment};
 pub use validate::{
     MAX_COORDINATE_MM, MAX_PIECE_SIZE_MM, MAX_PIECES, MAX_PLACEMENT_MM, MAX_ROTATION_DEG,
