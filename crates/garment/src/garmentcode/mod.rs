@@ -18,10 +18,15 @@
 //!   exactly unseam's seam rule. The placement records `mirrored` so that
 //!   world = R · (−x, y, 0) + translation still reproduces the source's 3D position;
 //! * stitches become seams with the smaller segment reference as `a` (the rule is symmetric),
-//!   sorted, so the result does not depend on the file's stitch order either.
+//!   sorted, so the result does not depend on the file's stitch order either;
+//! * after validation, each piece's grain is derived from its placement ([`grain`]: the world
+//!   vertical in the panel's plane, along the limb on a limb held out), and left/right pairs
+//!   whose shapes are mirror images get `mirror_of` on the left piece ([`crate::mirror`]; a name
+//!   pair whose shapes differ is a warning).
 
 mod arc;
 mod edge;
+mod grain;
 mod schema;
 
 pub use arc::{ARC_TOLERANCE_MM, CircleArc};
@@ -77,7 +82,11 @@ pub fn import_garmentcode(text: &str, source_name: &str) -> Result<Loaded, Garme
         crate::error::Num(units_in_meter),
         crate::error::Num(scale)
     );
-    finish(garment, file, &units)
+    let mut loaded = finish(garment, file, &units)?;
+    grain::derive_grains(&mut loaded.garment);
+    let pair_warnings = crate::mirror::pair_mirrors(&mut loaded.garment, file);
+    loaded.warnings.extend(pair_warnings);
+    Ok(loaded)
 }
 
 /// `properties.units_in_meter` (default 100: centimetres), refused unless positive and finite,
