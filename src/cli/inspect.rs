@@ -1,12 +1,16 @@
-//! `unseam inspect GARMENT`: a readable table of a garment — pieces (area, perimeter, each
-//! segment's kind and length and the seam it is in), seams (both sides, both lengths, mismatch,
-//! direction), then the loader's warnings. Any format [`load_garment`] reads.
+//! `unseam inspect GARMENT`: a readable table of a garment — pieces (area, perimeter, grain as an
+//! angle against +y and a vector, mirror partner, role; each segment's kind and length and the
+//! seam it is in), seams (both sides, both lengths, mismatch, direction, match priority, role and
+//! the priority `--match body` gives it), then the loader's warnings. Any format
+//! [`load_garment`] reads.
 
 use anyhow::Result;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use unseam_garment::{Curve, Garment, Loaded, SegmentRef, load_garment};
+use unseam_garment::{
+    Curve, Garment, Loaded, MatchMode, Piece, SegmentRef, load_garment, piece_roles, seam_roles,
+};
 
 /// Arguments of `unseam inspect`.
 #[derive(clap::Args)]
@@ -75,6 +79,31 @@ fn whole(x: f64) -> String {
     format!("{}", x.round() + 0.0)
 }
 
+/// A number rounded to `decimals` places for a table (never "-0.0").
+fn fixed(x: f64, decimals: i32) -> String {
+    let scale = 10f64.powi(decimals);
+    format!("{:.*}", decimals as usize, (x * scale).round() / scale + 0.0)
+}
+
+/// The grain: its angle against +y (degrees, counter-clockwise positive) and the vector.
+fn grain(p: &Piece) -> String {
+    let angle = fixed(p.grain_angle().to_degrees(), 1);
+    let sign = if angle.starts_with('-') { "" } else { "+" };
+    format!("{sign}{angle}° ({}, {})", fixed(p.grain.x, 3), fixed(p.grain.y, 3))
+}
+
+/// The piece's mirror partner: `mirror of X` (its `mirror_of`) or `mirrored as Y` (the piece
+/// whose `mirror_of` names it), `-` for none.
+fn mirror(g: &Garment, p: &Piece) -> String {
+    if let Some(m) = &p.mirror_of {
+        return format!("mirror of {m}");
+    }
+    match g.pieces.iter().find(|q| q.mirror_of.as_deref() == Some(p.name.as_str())) {
+        Some(q) => format!("mirrored as {}", q.name),
+        None => "-".into(),
+    }
+}
+
 fn kind(curve: &Curve) -> &'static str {
     match curve {
         Curve::Line(_) => "line",
@@ -95,10 +124,21 @@ fn report(loaded: &Loaded, source: &str) -> String {
         loaded.warnings.len()
     );
     let mut pieces = Table::new(
-        &["piece", "segments", "area mm²", "perimeter mm", "seen from", "placement"],
-        &[false, true, true, true, false, false],
+        &[
+            "piece",
+            "segments",
+            "area mm²",
+            "perimeter mm",
+            "grain",
+            "mirror",
+            "role",
+            "seen from",
+            "placement",
+        ],
+        &[false, true, true, true, false, false, false, false, false],
     );
-    for p in &g.pieces {
+    let roles = piece_roles(g);
+    for (p, role) in g.pieces.iter().zip(&roles) {
         let placement = p.placement.as_ref().map_or("-".to_string(), |pl| {
             format!(
                 "at ({}, {}, {}) mm, rotated ({}, {}, {})°",
@@ -119,6 +159,9 @@ fn report(loaded: &Loaded, source: &str) -> String {
             p.boundary.len().to_string(),
             format!("{:.1}", p.area()),
             format!("{:.1}", p.perimeter()),
+            grain(p),
+            mirror(g, p),
+            role.as_str().into(),
             side.to_string(),
             placement,
         ]);
@@ -148,10 +191,22 @@ fn report(loaded: &Loaded, source: &str) -> String {
     }
 
     let mut seams = Table::new(
-        &["seam", "a", "length mm", "b", "length mm", "mismatch", "direction"],
-        &[true, false, true, false, true, true, false],
+        &[
+            "seam",
+            "a",
+            "length mm",
+            "b",
+            "length mm",
+            "mismatch",
+            "direction",
+            "match",
+            "role",
+            "--match body",
+        ],
+        &[true, false, true, false, true, true, false, false, false, false],
     );
-    for (k, s) in g.seams.iter().enumerate() {
+    let seam_role = seam_roles(g);
+    for (k, (s, role)) in g.seams.iter().zip(&seam_role).enumerate() {
         let (la, lb) = (g.segment(s.a).length(), g.segment(s.b).length());
         let mismatch = 100.0 * (la - lb).abs() / la.max(lb);
         let dir = if s.same_direction {
@@ -167,6 +222,9 @@ fn report(loaded: &Loaded, source: &str) -> String {
             format!("{lb:.2}"),
             format!("{mismatch:.2} %"),
             dir.into(),
+            s.matching.as_str().into(),
+            role.as_str().into(),
+            role.matching(MatchMode::Body).as_str().into(),
         ]);
     }
     let _ = writeln!(out, "seams\n{}", seams.render("  "));
