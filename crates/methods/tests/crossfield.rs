@@ -2,17 +2,13 @@
 //! `unseam_metrics::evaluate` (seam and in-piece continuity modulo the group, flips), plus the
 //! layout's own invariants (every face four-sided, every seam's streamline ends paired).
 //!
-//! `cargo test --release -p unseam-methods --test crossfield -- --nocapture` prints the table of
-//! the must-show (per piece singularities, patches, quads; distortion beside `shape` and
-//! `naive`).
+//! The tables of docs/crossfield.md (per piece singularities, patches, quads; distortion beside
+//! `shape` and `naive`; size rules) are made by `cargo tables` (crates/tables).
 
 use std::path::PathBuf;
 use unseam_garment::{Garment, load_garment};
-use unseam_mesh::{MeshOptions, mesh_garment};
+use unseam_methods::CrossfieldOptions;
 use unseam_methods::stages::crossfield::crossfield;
-use unseam_methods::stages::naive;
-use unseam_methods::stages::shape::shape;
-use unseam_methods::{CrossfieldOptions, ShapeOptions};
 use unseam_metrics::{Metrics, evaluate};
 use unseam_wallpaper::{Group, GroupName};
 
@@ -31,10 +27,6 @@ fn garment(name: &str) -> Garment {
 
 const TILE_MM: f64 = 60.0;
 const GROUPS: [GroupName; 3] = [GroupName::P4, GroupName::P4m, GroupName::P4g];
-
-fn conformal_p95(m: &Metrics) -> f64 {
-    m.overall.conformal.map_or(f64::NAN, |d| d.p95)
-}
 
 /// The properties every p4-family run must have, on a garment whose layout is all quads.
 fn assert_continuous(name: &str, group: GroupName) -> Metrics {
@@ -196,56 +188,4 @@ fn collapsing_slivers_raises_the_smallest_quad() {
         on.report.quad_side_mm,
         off.report.quad_side_mm
     );
-}
-
-/// The table: per garment and piece the singularity / patch / quad counts, and the
-/// distortion of crossfield beside shape and naive (p4g, 60 mm: the right-to-wrong collar seams of
-/// shirt_lapel need a reflection).
-#[test]
-#[ignore = "prints the must-show table; run with --ignored --nocapture"]
-fn must_show_table() {
-    println!("| garment | piece | singularities | separatrices | continued | patches | quads |");
-    println!("|---|---|---|---|---|---|---|");
-    let grp = Group::new(GroupName::P4g);
-    let mut rows = Vec::new();
-    for name in ["tshirt", "pants", "skirt_8_panels", "circle_skirt", "shirt_lapel"] {
-        let g = garment(name);
-        let r = crossfield(&g, &grp, TILE_MM, &CrossfieldOptions::default()).expect("layout");
-        for p in &r.report.pieces {
-            println!(
-                "| {name} | {} | {} | {} | {} | {} | {} |",
-                p.name, p.singularities, p.separatrices, p.continuations, p.patches, p.quads
-            );
-        }
-        let cf = evaluate(&g, &r.parameterization, &grp);
-        let sh = shape(&g, &grp, TILE_MM, &ShapeOptions::default()).expect("shape");
-        let sh = evaluate(&g, &sh.parameterization, &grp);
-        let mesh = mesh_garment(&g, &MeshOptions::default()).expect("mesh");
-        let nv = evaluate(&g, &naive(&g, &mesh, &grp, TILE_MM).expect("naive"), &grp);
-        rows.push(format!(
-            "| {name} | {:.4} / {:.4} / {:.1} | {:.3} / {:.3} / {:.3} | {:.3} / {:.3} / {:.3} | {:.1}–{:.1} (thesis rule {:.1}–{:.1}) | {:?} |",
-            cf.overall.c0_max_mm,
-            sh.overall.c0_max_mm,
-            nv.overall.c0_max_mm,
-            conformal_p95(&cf),
-            conformal_p95(&sh),
-            conformal_p95(&nv),
-            cf.overall.scale.map_or(f64::NAN, |d| d.median),
-            sh.overall.scale.map_or(f64::NAN, |d| d.median),
-            nv.overall.scale.map_or(f64::NAN, |d| d.median),
-            r.report.quad_side_mm.0,
-            r.report.quad_side_mm.1,
-            r.report.quad_side_thesis_mm.0,
-            r.report.quad_side_thesis_mm.1,
-            r.report.timings_s.iter().map(|(k, v)| format!("{k} {v:.3}")).collect::<Vec<_>>(),
-        ));
-    }
-    println!();
-    println!(
-        "| garment | seam C0 max mm (crossfield / shape / naive) | conformal p95 | scale median | quad side mm | crossfield stage s |"
-    );
-    println!("|---|---|---|---|---|---|");
-    for r in rows {
-        println!("{r}");
-    }
 }

@@ -1,8 +1,8 @@
 //! Cross-field stages of method `crossfield` (thesis 6.1–6.3) on every GarmentCode garment
 //! (tests/data/garmentcode): corners, singularities (Poincaré–Hopf per piece), separatrices
 //! (ends on the exact boundary or at a singularity, field-aligned), mesh independence.
-//! `measure_table` prints the per-piece table for harmonic, Ginzburg–Landau and the default
-//! (`cargo test --release -p unseam-methods --test crossfield_field -- --ignored --nocapture`).
+//! The per-piece table of docs/crossfield.md (harmonic, Ginzburg–Landau and the default field) is
+//! made by `cargo tables` (crates/tables).
 
 use std::path::PathBuf;
 use std::sync::OnceLock;
@@ -44,67 +44,6 @@ fn boundary_distance(f: &PieceCrossField, p: unseam_geom::Point) -> f64 {
             (a + e * u).distance(p)
         })
         .fold(f64::INFINITY, f64::min)
-}
-
-fn row(g: &Garment, pi: usize, f: &PieceCrossField) -> String {
-    let vals: Vec<String> = f
-        .corners
-        .iter()
-        .map(|c| {
-            if c.tie { format!("{}t{:.0}°", c.valence, c.turn_deg) } else { c.valence.to_string() }
-        })
-        .collect();
-    let sings: Vec<String> = f
-        .singularities
-        .iter()
-        .map(|s| format!("{:+}@{:.0}", s.index_quarters, boundary_distance(f, s.point)))
-        .collect();
-    let ends =
-        |want: fn(&StreamEnd) -> bool| f.separatrices.iter().filter(|l| want(&l.end)).count();
-    // Arclength from each boundary end to the nearest segment joint (mm).
-    let to_joint = f
-        .separatrices
-        .iter()
-        .filter_map(|l| match l.end {
-            StreamEnd::Boundary { segment, s } => {
-                let len = g.pieces[pi].boundary[segment].length();
-                Some((s * len).min((1.0 - s) * len))
-            }
-            _ => None,
-        })
-        .fold(f64::INFINITY, f64::min);
-    format!(
-        "{:<28} corners {:>2} [{}] W {:+} | sing {} [{}] | sep {} (B {} S {} C {}) joint≥{:.1} unf {} fb {} canc {} omit {}",
-        g.pieces[pi].name,
-        f.corners.len(),
-        vals.join(" "),
-        f.diagnostics.boundary_winding,
-        f.singularities.len(),
-        sings.join(" "),
-        f.separatrices.len(),
-        ends(|e| matches!(e, StreamEnd::Boundary { .. })),
-        ends(|e| matches!(e, StreamEnd::Singularity(_))),
-        ends(|e| matches!(e, StreamEnd::Corner(_))),
-        to_joint,
-        f.diagnostics.unfinished_separatrices,
-        f.diagnostics.fallback_directions.len(),
-        f.diagnostics.cancelled_pairs,
-        f.diagnostics.corner_singularities_omitted,
-    )
-}
-
-#[test]
-#[ignore = "prints the measurement table; run with --ignored --nocapture"]
-fn measure_table() {
-    for name in GARMENTS {
-        let g = garment(name);
-        for kind in [FieldKind::Harmonic, FieldKind::GinzburgLandau, FieldKind::Auto] {
-            println!("== {name} {kind:?}");
-            for (pi, f) in fields(&g, kind, 5.0).iter().enumerate() {
-                println!("{}", row(&g, pi, f));
-            }
-        }
-    }
 }
 
 /// The default (Auto) fields of every garment at 5 mm, computed once.

@@ -1,17 +1,17 @@
 //! Method `shape` (issue 7): the exact integer solvers against brute force, then the whole method
-//! on the shared GarmentCode garments, judged by `unseam_metrics::evaluate`.
+//! on the shared GarmentCode garments, judged by `unseam_metrics::evaluate`. The measured tables
+//! of docs/shape.md are made by `cargo tables` (crates/tables), whose fast rows `cargo test`
+//! compares with the docs (crates/tables/tests/docs_agree.rs).
 
 use proptest::prelude::*;
 use std::path::PathBuf;
 use unseam_garment::{Garment, load_garment};
 use unseam_mesh::{MeshOptions, mesh_garment};
-use unseam_methods::stages::naive;
 use unseam_methods::stages::shape::{
     RotationEdge, Row, SymMatrix, closest_lattice_point, evaluate, objective, shape, shape_on_mesh,
     solve_mixed, sync_rotations,
 };
 use unseam_methods::{SeamMode, SearchBudget, ShapeOptions, Solver};
-use unseam_metrics::triangle_distortion;
 use unseam_wallpaper::{Group, GroupName};
 
 fn garment(name: &str) -> Garment {
@@ -39,134 +39,6 @@ fn tile_for(g: &Garment, tiles: f64) -> f64 {
         })
         .fold(0.0, f64::max);
     width / tiles
-}
-
-/// Area-weighted 5th and 95th percentile of the per-triangle print scale (1 = nominal tile size).
-fn scale_p05_p95(p: &unseam_param::Parameterization) -> (f64, f64) {
-    let mut v: Vec<(f64, f64)> = p
-        .pieces()
-        .iter()
-        .flat_map(|piece| triangle_distortion(piece, p.tile_mm()))
-        .filter(|d| d.scale.is_finite() && d.area_mm2 > 0.0)
-        .map(|d| (d.scale, d.area_mm2))
-        .collect();
-    v.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let total: f64 = v.iter().map(|s| s.1).sum();
-    let q = |f: f64| {
-        let mut acc = 0.0;
-        for &(x, w) in &v {
-            acc += w;
-            if acc >= f * total {
-                return x;
-            }
-        }
-        v.last().map_or(f64::NAN, |s| s.0)
-    };
-    (q(0.05), q(0.95))
-}
-
-/// One measured cell of the table.
-struct Cell {
-    c0: f64,
-    c1: f64,
-    flips: usize,
-    conformal_p95: f64,
-    scale: (f64, f64),
-}
-
-fn cell(g: &Garment, p: &unseam_param::Parameterization, grp: &Group) -> Cell {
-    let m = unseam_metrics::evaluate(g, p, grp);
-    Cell {
-        c0: m.overall.c0_max_mm,
-        c1: m.overall.c1_mean,
-        flips: m.overall.flipped + m.overall.degenerate,
-        conformal_p95: m.overall.conformal.as_ref().map_or(f64::NAN, |d| d.p95),
-        scale: scale_p05_p95(p),
-    }
-}
-
-/// The measurement table of docs/shape.md (markdown on stdout): every garment × p4/p4m/p4g ×
-/// ≈1, 5, 20 tiles across, the transfer variant, `--seams fixed` and the naive baseline, all
-/// judged by `unseam_metrics::evaluate`.
-#[test]
-#[ignore = "prints the measurement table of docs/shape.md (minutes in --release: 1 tile across is slow)"]
-fn measurement_table() {
-    println!(
-        "| garment | group | tiles | C0 mm | flips (harmonic→final) | corners bnd→harm→final | C1 transfer / fixed / naive | conformal p95 transfer / fixed / naive | scale p05–p95 transfer / fixed / naive | flips fixed | rotation | translation | harmonic | untangle |"
-    );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
-    let only = std::env::var("SHAPE_TABLE_ONLY").ok();
-    for name in GARMENTS {
-        if only.as_deref().is_some_and(|o| o != name) {
-            continue;
-        }
-        let g = garment(name);
-        let Ok(mesh) = mesh_garment(&g, &MeshOptions::default()) else {
-            println!("| {name} | mesh failed |");
-            continue;
-        };
-        for group in [GroupName::P4, GroupName::P4m, GroupName::P4g] {
-            let grp = Group::new(group);
-            for tiles in [1.0, 5.0, 20.0] {
-                if std::env::var("SHAPE_TABLE_TILES").is_ok_and(|t| t != tiles.to_string()) {
-                    continue;
-                }
-                let tile = tile_for(&g, tiles);
-                let run = |seams| {
-                    let opts = ShapeOptions { seams, allow_folds: true, ..ShapeOptions::default() };
-                    shape_on_mesh(&g, &mesh, &grp, tile, &opts)
-                };
-                let (t, f) = match (run(SeamMode::Transfer), run(SeamMode::Fixed)) {
-                    (Ok(t), Ok(f)) => (t, f),
-                    (Err(e), _) | (_, Err(e)) => {
-                        println!("| {name} | {group} | {tiles} | error: {e} |");
-                        continue;
-                    }
-                };
-                let naive = naive(&g, &mesh, &grp, tile).expect("naive");
-                let (ct, cf, cn) = (
-                    cell(&g, &t.parameterization, &grp),
-                    cell(&g, &f.parameterization, &grp),
-                    cell(&g, &naive, &grp),
-                );
-                let r = &t.report;
-                println!(
-                    "| {name} | {group} | {tiles} | {:.4} | {}→{} | {}→{}→{} | {:.3} / {:.3} / {:.3} | {:.2} / {:.2} / {:.2} | {:.2}–{:.2} / {:.2}–{:.2} / {:.2}–{:.2} | {} | {:?} {:.2e} (lb {:.2e}) {:.0} ms | {:?} {:.2e} (lb {:.2e}) {:.0} ms | {} unknowns {:.2} s | {} rounds {:.2} s |",
-                    ct.c0,
-                    r.folds_first_solve,
-                    ct.flips,
-                    r.corner_violations_boundary,
-                    r.corner_violations_harmonic,
-                    r.corner_violations_final,
-                    ct.c1,
-                    cf.c1,
-                    cn.c1,
-                    ct.conformal_p95,
-                    cf.conformal_p95,
-                    cn.conformal_p95,
-                    ct.scale.0,
-                    ct.scale.1,
-                    cf.scale.0,
-                    cf.scale.1,
-                    cn.scale.0,
-                    cn.scale.1,
-                    cf.flips,
-                    r.rotation.solver,
-                    r.rotation.objective,
-                    r.rotation.lower_bound,
-                    r.rotation.seconds * 1e3,
-                    r.translation.solver,
-                    r.translation.objective,
-                    r.translation.lower_bound,
-                    r.translation.seconds * 1e3,
-                    r.harmonic_unknowns,
-                    r.harmonic_seconds,
-                    r.untangle.len(),
-                    r.untangle_seconds,
-                );
-            }
-        }
-    }
 }
 
 /// A random positive definite matrix BᵀB + εI of order k.

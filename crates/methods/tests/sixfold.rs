@@ -1,12 +1,11 @@
 //! Method `sixfold` on every GarmentCode garment (tests/data/garmentcode), judged by the
 //! independent metrics crate: seam C0 ≤ 0.01 mm, no flips, coverage ≥ 99.9 % of the exact piece
-//! area, scale median within 10 % of 1, for p6 and p6m at tile sizes 30, 60 and 120 mm. Prints a
-//! table row per run (run with `--nocapture` to see it; docs/sixfold.md holds a copy).
+//! area, scale median within 10 % of 1, for p6 and p6m at 60 mm. The must-show table of
+//! docs/sixfold.md (tiles 30, 60 and 120 mm) and its naive baseline are made by `cargo tables`
+//! (crates/tables), whose fast rows `cargo test` compares with the docs.
 
 use std::path::PathBuf;
 use unseam_garment::{Garment, load_garment};
-use unseam_mesh::{MeshOptions, mesh_garment};
-use unseam_methods::stages::naive;
 use unseam_methods::stages::sixfold::sixfold;
 use unseam_methods::{SixfoldError, SixfoldOptions};
 use unseam_metrics::evaluate;
@@ -24,8 +23,8 @@ fn garment(name: &str) -> Garment {
     }
 }
 
-/// Run the method and the metrics; the table row and every must-show target missed.
-fn measure(name: &str, group: GroupName, tile_mm: f64) -> (String, Vec<String>) {
+/// Run the method and the metrics; every must-show target missed.
+fn measure(name: &str, group: GroupName, tile_mm: f64) -> Vec<String> {
     let g = garment(name);
     let group = Group::new(group);
     let result = match sixfold(&g, &group, tile_mm, &SixfoldOptions::default()) {
@@ -58,58 +57,14 @@ fn measure(name: &str, group: GroupName, tile_mm: f64) -> (String, Vec<String>) 
     if !conformal.is_finite() {
         failures.push(format!("{label}: conformal p95 {conformal}"));
     }
-    let s = &result.stats;
-    let row = format!(
-        "| {name} | {} | {tile_mm} | {:.5} | {} | {:.3} % | {:.3} | {:.3} | {:.3} → {:.3} | {:.2} → {:.2} | {:.3} | {} | {:.0} |",
-        group.name,
-        o.c0_max_mm,
-        o.flipped,
-        100.0 * o.coverage,
-        scale,
-        conformal,
-        s.conformal_p95_meshed,
-        s.conformal_p95_final,
-        s.seam_alignment_before,
-        s.seam_alignment_after,
-        o.boundary_max_mm,
-        s.curved_triangles_refined,
-        s.timings.total_ms,
-    );
-    (row, failures)
+    failures
 }
 
 /// Measure every (garment, group, tile) and fail with every missed target at once.
 fn assert_all(runs: &[(&str, GroupName, f64)]) {
-    let mut rows = Vec::new();
-    let mut failures = Vec::new();
-    for &(name, group, tile) in runs {
-        let (row, f) = measure(name, group, tile);
-        rows.push(row);
-        failures.extend(f);
-    }
-    println!("{}", rows.join("\n"));
+    let failures: Vec<String> =
+        runs.iter().flat_map(|&(name, group, tile)| measure(name, group, tile)).collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-}
-
-fn naive_row(name: &str, group: GroupName, tile_mm: f64) -> String {
-    let g = garment(name);
-    let group = Group::new(group);
-    let mesh = match mesh_garment(&g, &MeshOptions::with_spacing(tile_mm)) {
-        Ok(m) => m,
-        Err(e) => panic!("{name}: {e}"),
-    };
-    let p = naive(&g, &mesh, &group, tile_mm).expect("naive");
-    let m = evaluate(&g, &p, &group);
-    let o = &m.overall;
-    format!(
-        "| {name} | {} | {tile_mm} | naive | {:.2} | {} | {:.3} % | {:.3} | {:.3} |",
-        group.name,
-        o.c0_max_mm,
-        o.flipped,
-        100.0 * o.coverage,
-        o.scale.as_ref().map_or(f64::NAN, |d| d.median),
-        o.conformal.as_ref().map_or(f64::NAN, |d| d.p95),
-    )
 }
 
 /// Every garment with p6 and p6m at the mid tile size (the default suite).
@@ -120,32 +75,6 @@ fn every_garment_p6_and_p6m_at_60_mm() {
         .flat_map(|&n| [(n, GroupName::P6, 60.0), (n, GroupName::P6m, 60.0)])
         .collect();
     assert_all(&runs);
-}
-
-/// The full must-show table of docs/sixfold.md: every garment × p6/p6m × tile 30/60/120 mm
-/// (`cargo test --release -p unseam-methods --test sixfold -- --ignored --nocapture`).
-#[test]
-#[ignore = "the full table takes a while; run with --ignored"]
-fn must_show_table() {
-    let mut runs = Vec::new();
-    for group in [GroupName::P6, GroupName::P6m] {
-        for name in GARMENTS {
-            for tile in [30.0, 60.0, 120.0] {
-                runs.push((name, group, tile));
-            }
-        }
-    }
-    assert_all(&runs);
-}
-
-#[test]
-#[ignore = "the baseline table; run with --ignored"]
-fn naive_baseline_rows() {
-    let rows: Vec<String> = GARMENTS
-        .iter()
-        .flat_map(|n| [30.0, 60.0, 120.0].map(|t| naive_row(n, GroupName::P6m, t)))
-        .collect();
-    println!("{}", rows.join("\n"));
 }
 
 #[test]
