@@ -42,6 +42,11 @@ pub struct Args {
     /// thesis's comparison variant) [default: transfer].
     #[arg(long)]
     pub seams: Option<String>,
+    /// Which seams must match exactly: `all` [default] or `body` (centre, side and shoulder
+    /// seams must; sleeve, collar, cuff and waistband seams prefer to, and break where holding
+    /// them would turn the print off the grain; method `field` honours it).
+    #[arg(long = "match")]
+    pub matching: Option<String>,
     /// Method `field`: weight of the grain term; 0 = none (pieces turn as the seams alone say),
     /// larger keeps each piece nearer its grain and twists the print inside pieces instead
     /// [default: 0.1].
@@ -112,6 +117,9 @@ fn job_from(a: &Args) -> Result<Job> {
     }
     if let Some(m) = &a.marks {
         job.marks = m.clone();
+    }
+    if let Some(m) = &a.matching {
+        job.matching = m.clone();
     }
     if let Some(w) = a.grain_weight {
         job.grain_weight = w;

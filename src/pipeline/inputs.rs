@@ -12,13 +12,31 @@ pub const TSHIRT_JSON: &str = include_str!("../../tests/data/garmentcode/tshirt.
 
 /// Load the job's garment.
 pub fn garment(job: &Job) -> Result<Loaded> {
-    if job.garment == BUILTIN_TSHIRT {
-        return Ok(unseam_garment::load_text(TSHIRT_JSON, "builtin:tshirt")?);
-    }
-    if job.garment.starts_with("builtin:") {
+    let mut loaded = if job.garment == BUILTIN_TSHIRT {
+        unseam_garment::load_text(TSHIRT_JSON, "builtin:tshirt")?
+    } else if job.garment.starts_with("builtin:") {
         bail!("unknown built-in garment '{}'; the only one is {BUILTIN_TSHIRT}", job.garment);
+    } else {
+        unseam_garment::load_garment(Path::new(&job.garment))?
+    };
+    apply_match(&mut loaded.garment, &job.matching);
+    Ok(loaded)
+}
+
+/// `--match body`: seams the garment leaves at `must` get their role's priority (body seams
+/// must, limb and attachment seams prefer); what the file says otherwise (`prefer`, `free`)
+/// stays. `all` changes nothing.
+fn apply_match(g: &mut unseam_garment::Garment, matching: &str) {
+    let Some(mode) = unseam_garment::MatchMode::parse(matching) else { return };
+    if mode == unseam_garment::MatchMode::All {
+        return;
     }
-    Ok(unseam_garment::load_garment(Path::new(&job.garment))?)
+    let priorities = unseam_garment::seam_matches(g, mode);
+    for (seam, m) in g.seams.iter_mut().zip(priorities) {
+        if seam.matching == unseam_garment::SeamMatch::Must {
+            seam.matching = m;
+        }
+    }
 }
 
 /// The job's group and tile; the group defaults to the built-in motif's own.

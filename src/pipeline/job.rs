@@ -77,6 +77,11 @@ pub struct Job {
     /// thesis 5.5.2) or `fixed` (seam vertices pinned, the thesis's comparison variant).
     #[serde(default = "default_seams")]
     pub seams: String,
+    /// Which seams must match exactly: `all` (what the garment file says; default) or `body`
+    /// (centre, side and shoulder seams must, sleeve, collar, cuff and waistband seams prefer
+    /// to); written to a job file only when it is not the default.
+    #[serde(default = "default_matching", rename = "match", skip_serializing_if = "is_default_matching")]
+    pub matching: String,
     /// Method `field` only: weight of the grain term (0 = the smoothest field, no grain term);
     /// written to a job file only when it is not the default.
     #[serde(default = "default_grain_weight", skip_serializing_if = "is_default_grain_weight")]
@@ -93,6 +98,14 @@ fn default_max_memory_mb() -> f64 {
 
 fn is_default_max_memory_mb(v: &f64) -> bool {
     *v == super::budget::DEFAULT_MAX_MEMORY_MB
+}
+
+fn default_matching() -> String {
+    "all".into()
+}
+
+fn is_default_matching(v: &str) -> bool {
+    v == "all"
 }
 
 fn default_grain_weight() -> f64 {
@@ -124,6 +137,7 @@ impl Job {
             force_symmetry: false,
             seams: default_seams(),
             grain_weight: default_grain_weight(),
+            matching: default_matching(),
             max_memory_mb: default_max_memory_mb(),
         }
     }
@@ -185,6 +199,9 @@ impl Job {
         }
         if !["transfer", "fixed"].contains(&self.seams.as_str()) {
             bail!("--seams must be 'transfer' or 'fixed', got '{}'", self.seams);
+        }
+        if unseam_garment::MatchMode::parse(&self.matching).is_none() {
+            bail!("--match must be 'all' or 'body', got '{}'", self.matching);
         }
         if !(self.grain_weight.is_finite() && (0.0..=1e6).contains(&self.grain_weight)) {
             bail!(

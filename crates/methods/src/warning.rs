@@ -39,7 +39,7 @@ pub enum MethodWarning {
 
 /// Why a seam is not continuous. Every case is a right-to-wrong seam (it joins the two sides
 /// with the same orientation), which only a reflection can carry the print across.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 #[serde(tag = "reason", rename_all = "snake_case")]
 pub enum SeamBreak {
     /// Method `sixfold`: the group has no reflections, so the print folds back there.
@@ -62,6 +62,12 @@ pub enum SeamBreak {
     ConflictingMirrorings,
     /// The garment marks the seam `match: free`: not matched, as asked.
     Free,
+    /// A `match: prefer` seam left to break: holding it would turn its pieces against each other
+    /// by this many degrees (mod 90°), more than allowed.
+    Preferred {
+        /// The turn holding it would force, degrees.
+        turn_deg: f64,
+    },
 }
 
 /// The groups with the same rotations as `group` and reflections too, for advice.
@@ -103,6 +109,11 @@ impl fmt::Display for SeamBreak {
                  conflict)"
             ),
             SeamBreak::Free => write!(f, "the garment marks it `match: free`; not matched"),
+            SeamBreak::Preferred { turn_deg } => write!(
+                f,
+                "it is `match: prefer`, and holding it would turn the print {turn_deg:+.1}° off \
+                 the pieces' grain; left to break there (the mismatch is in the report)"
+            ),
         }
     }
 }

@@ -22,7 +22,7 @@
 //!   With a non-zero winding it falls back to `Harmonic` (diagnostics say which kind was used).
 //! - `Auto` (default): `AngleBased` when the winding is 0, else `Harmonic`.
 //!
-//! Measured on the GarmentCode garments at 5 mm (`measure_table` in tests/crossfield_field.rs;
+//! Measured on the GarmentCode garments at 5 mm (the `crossfield-field` table of `cargo tables`;
 //! mirrored pieces alike; "−1@28" = a −1/4 singularity 28 mm from the boundary; separatrices all
 //! end on the boundary unless noted):
 //!

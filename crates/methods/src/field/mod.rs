@@ -69,7 +69,14 @@ pub struct FieldMethodOptions {
     pub budget: SearchBudget,
     /// Return a folded map instead of failing (for measuring; default false).
     pub allow_folds: bool,
+    /// A `prefer` seam is held only if holding it turns its pieces against each other by at
+    /// most this much, degrees (default [`DEFAULT_PREFER_MAX_TURN_DEG`]); else it is left to
+    /// break and reported.
+    pub prefer_max_turn_deg: f64,
 }
+
+/// The default [`FieldMethodOptions::prefer_max_turn_deg`].
+pub const DEFAULT_PREFER_MAX_TURN_DEG: f64 = 2.0;
 
 impl Default for FieldMethodOptions {
     fn default() -> Self {
@@ -78,6 +85,7 @@ impl Default for FieldMethodOptions {
             mesh: MeshOptions::default(),
             budget: SearchBudget::default(),
             allow_folds: false,
+            prefer_max_turn_deg: DEFAULT_PREFER_MAX_TURN_DEG,
         }
     }
 }
@@ -185,16 +193,21 @@ fn field_stage(
     mesh: &GarmentMesh,
     target: &[f64],
 ) -> Result<FieldStage, FieldMethodError> {
+    let t0 = Instant::now();
     let dual = sewn::sew(garment, mesh);
+    eprintln!("DEV sew {:.3}", t0.elapsed().as_secs_f64());
     let grain: Vec<f64> = dual.piece_of.iter().map(|&p| target[p]).collect();
     let lambda = FIELD_ALIGNMENT / (REFERENCE_LENGTH_MM * REFERENCE_LENGTH_MM);
     let rosy = rosy::solve_field(&dual, 4, &grain, lambda).map_err(|e| ShapeError::Harmonic {
         garment: garment.name.clone(),
         source: shape::HarmonicError::Factor(format!("direction field: {e}")),
     })?;
+    eprintln!("DEV rosy {:.3}", t0.elapsed().as_secs_f64());
     let counts: Vec<usize> = mesh.pieces.iter().map(|p| p.triangles.len()).collect();
     let psi = frames::comb(&dual, &rosy, &grain, &counts);
+    eprintln!("DEV comb {:.3}", t0.elapsed().as_secs_f64());
     let singularities = singularity::singularities(garment, mesh, &dual, &rosy);
+    eprintln!("DEV sing {:.3}", t0.elapsed().as_secs_f64());
     let pieces = garment
         .pieces
         .iter()
@@ -254,7 +267,22 @@ pub fn field_on_mesh(
     // The rotation the geometry forces on rigid pieces: the field's target per piece.
     let st0 = start::Start::new(&sewn, mesh, tile_mm);
     let (used, mut unmatched) = start::choose_seams(&sewn, group, &st0)?;
+    let (used, broken) = rotation_bound::hold_preferred(
+        &sewn,
+        used,
+        &st0,
+        opts.grain_weight,
+        opts.budget,
+        opts.prefer_max_turn_deg,
+    );
+    unmatched.extend(broken.iter().map(|(u, turn)| shape::UnmatchedSeam {
+        a: garment.segment_name(u.seam.a),
+        b: garment.segment_name(u.seam.b),
+        why: crate::warning::SeamBreak::Preferred { turn_deg: *turn },
+    }));
+    eprintln!("DEV choose {:.3}", t.elapsed().as_secs_f64());
     let bound = rotation_bound::rotation_bound(&sewn, &used, &st0, opts.grain_weight, opts.budget);
+    eprintln!("DEV bound {:.3}", t.elapsed().as_secs_f64());
     let target: Vec<f64> = bound.theta.iter().map(|t| -t).collect();
     let fs = field_stage(&sewn, mesh, &target)?;
     seconds[0] = t.elapsed().as_secs_f64();

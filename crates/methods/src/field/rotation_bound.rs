@@ -21,7 +21,7 @@
 use super::REFERENCE_LENGTH_MM;
 use crate::shape::start::{self, Start, UsedSeam};
 use crate::shape::{RotationEdge, SearchBudget, sync_rotations};
-use unseam_garment::Garment;
+use unseam_garment::{Garment, SeamMatch};
 
 /// Every piece's rotation θ_p (pattern space, radians) and the rotation of its print against
 /// its grain in degrees, wrapped to (−45°, 45°].
@@ -88,4 +88,37 @@ pub(crate) fn rotation_bound(
         .map(|p| wrap_quarter_deg((-theta[p] - garment.pieces[p].grain_angle()).to_degrees()))
         .collect();
     RotationBound { theta, against_grain_deg }
+}
+
+/// The `prefer` seams split into those held and those left to break: solve with the `must`
+/// seams alone, then hold a `prefer` seam only if, at that optimum, holding it would turn its
+/// pieces against each other by at most `max_turn_deg` (its rotation residual, mod 90°).
+/// Returns the seams to join and, per seam left to break, its residual in degrees.
+pub(crate) fn hold_preferred(
+    garment: &Garment,
+    used: Vec<UsedSeam>,
+    start: &Start<'_>,
+    grain_weight: f64,
+    budget: SearchBudget,
+    max_turn_deg: f64,
+) -> (Vec<UsedSeam>, Vec<(UsedSeam, f64)>) {
+    if used.iter().all(|u| u.seam.matching != SeamMatch::Prefer) {
+        return (used, Vec::new());
+    }
+    let (must, prefer): (Vec<UsedSeam>, Vec<UsedSeam>) =
+        used.into_iter().partition(|u| u.seam.matching != SeamMatch::Prefer);
+    let bound = rotation_bound(garment, &must, start, grain_weight, budget);
+    let residuals = start::rotation_edges(garment, &prefer, start);
+    let mut held = must;
+    let mut broken = Vec::new();
+    for (u, e) in prefer.into_iter().zip(residuals) {
+        let sigma = if e.reflect { -1.0 } else { 1.0 };
+        let turn = wrap_quarter_deg((bound.theta[e.a] - sigma * bound.theta[e.b] + e.beta).to_degrees());
+        if turn.abs() <= max_turn_deg {
+            held.push(u);
+        } else {
+            broken.push((u, turn));
+        }
+    }
+    (held, broken)
 }
