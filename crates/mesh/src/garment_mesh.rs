@@ -97,8 +97,25 @@ pub struct GarmentMesh {
 
 /// Sample every boundary with seam-matched counts and triangulate every piece.
 pub fn mesh_garment(g: &Garment, opts: &MeshOptions) -> Result<GarmentMesh, MeshError> {
+    mesh_garment_within_sagitta(g, opts, None)
+}
+
+/// [`mesh_garment`], with curved segments sampled finely enough that every boundary chord strays
+/// at most about `max_sagitta_mm` from its exact curve (opt-in: `None` is [`mesh_garment`]).
+/// For measuring the print on the exact seam curves; it changes the mesh, so runs that use it
+/// are not comparable to the default meshes byte for byte.
+pub fn mesh_garment_within_sagitta(
+    g: &Garment,
+    opts: &MeshOptions,
+    max_sagitta_mm: Option<f64>,
+) -> Result<GarmentMesh, MeshError> {
     opts.validate()?;
-    let mut counts = edge_counts(g, opts)?;
+    if let Some(d) = max_sagitta_mm.filter(|d| !(d.is_finite() && *d > 0.0)) {
+        return Err(MeshError::InvalidOptions(format!(
+            "the sagitta bound must be a positive number of mm, got {d}"
+        )));
+    }
+    let mut counts = edge_counts(g, opts, max_sagitta_mm)?;
     let mut rounds = vec![0usize; g.pieces.len()];
     let mut done: Vec<Option<PieceMesh>> = vec![None; g.pieces.len()];
     loop {

@@ -30,7 +30,7 @@ pub use dirichlet::{Components, DirichletSolver, EdgeWeights, PiecePart, Role};
 pub use error::MeshError;
 pub use garment_mesh::{
     GarmentMesh, MAX_RESAMPLING_ROUNDS, MeshStats, PieceMesh, PieceStats, mesh_garment,
-    piece_stats, remesh_piece_interior,
+    mesh_garment_within_sagitta, piece_stats, remesh_piece_interior,
 };
 pub use harmonic::{HarmonicSolver, harmonic_map};
 pub use laplacian::{CrossAt, cotan_laplacian};

@@ -76,12 +76,17 @@ impl PieceSamples {
 /// Sample every piece's boundary with seam-matched counts at the options' spacing.
 pub fn sample_boundaries(g: &Garment, opts: &MeshOptions) -> Result<BoundarySamples, MeshError> {
     opts.validate()?;
-    let counts = edge_counts(g, opts)?;
+    let counts = edge_counts(g, opts, None)?;
     Ok(sample_with_counts(g, &counts))
 }
 
-/// Edge count of every segment: its own need at spacing h, then the maximum over each seam.
-pub(crate) fn edge_counts(g: &Garment, opts: &MeshOptions) -> Result<Vec<Vec<usize>>, MeshError> {
+/// Edge count of every segment: its own need at spacing h (and at the sagitta bound, when one is
+/// given), then the maximum over each seam.
+pub(crate) fn edge_counts(
+    g: &Garment,
+    opts: &MeshOptions,
+    max_sagitta_mm: Option<f64>,
+) -> Result<Vec<Vec<usize>>, MeshError> {
     let min_edges = opts.min_samples_per_segment.saturating_add(1);
     let mut counts = Vec::with_capacity(g.pieces.len());
     for piece in &g.pieces {
@@ -95,7 +100,7 @@ pub(crate) fn edge_counts(g: &Garment, opts: &MeshOptions) -> Result<Vec<Vec<usi
                     length_mm: len,
                 });
             }
-            let own = (len / opts.spacing_mm).ceil();
+            let own = own_count(&seg.curve, len, opts.spacing_mm, max_sagitta_mm);
             // A count beyond u32 range could not be indexed by the mesh anyway.
             let own = if own < u32::MAX as f64 { own as usize } else { u32::MAX as usize };
             piece_counts.push(own.max(min_edges));
@@ -200,6 +205,36 @@ fn edge_counts_ungraded(g: &Garment, opts: &MeshOptions) -> Option<Vec<Vec<usize
         .collect()
 }
 
+/// A segment's own edge count before seams and grading, ⌈L/h⌉, raised when a sagitta bound δ
+/// is given: uniform chords of length L/n on a curve of largest curvature κ stray from it by at
+/// most about κ(L/n)²/8, so n ≥ L·√(κ / (8δ)).
+fn own_count(curve: &Curve, len: f64, spacing_mm: f64, max_sagitta_mm: Option<f64>) -> f64 {
+    let spacing = (len / spacing_mm).ceil();
+    match max_sagitta_mm {
+        Some(delta) if delta > 0.0 => {
+            spacing.max((len * (max_curvature(curve) / (8.0 * delta)).sqrt()).ceil())
+        }
+        _ => spacing,
+    }
+}
+
+/// The largest curvature |c′ × c″| / |c′|³ of a curve, sampled at 129 parameters (0 for a line);
+/// parameters where the curve barely moves (a control point on an end point) are skipped.
+fn max_curvature(curve: &Curve) -> f64 {
+    let Curve::Cubic(c) = curve else { return 0.0 };
+    use unseam_geom::{ParamCurve, ParamCurveDeriv};
+    let (d1, d2) = (c.deriv(), c.deriv().deriv());
+    let scale = (c.p3 - c.p0).hypot().max((c.p1 - c.p0).hypot()).max(1e-12);
+    (0..=128)
+        .map(|i| {
+            let t = i as f64 / 128.0;
+            let (v, a) = (d1.eval(t).to_vec2(), d2.eval(t).to_vec2());
+            let speed = v.hypot();
+            if speed < 1e-6 * scale { 0.0 } else { v.cross(a).abs() / (speed * speed * speed) }
+        })
+        .fold(0.0, f64::max)
+}
+
 /// Give both sides of every seam the larger of their counts.
 pub(crate) fn equalise_seams(g: &Garment, counts: &mut [Vec<usize>]) {
     for seam in &g.seams {
@@ -297,6 +332,30 @@ mod tests {
             grain: unseam_garment::DEFAULT_GRAIN,
             mirror_of: None,
         }
+    }
+
+    #[test]
+    fn a_sagitta_bound_raises_the_counts_of_curves_only() {
+        // A quarter-circle-like cubic of radius 50 (curvature ≈ 1/50): at δ = 0.01 mm it needs
+        // n ≥ L·√(κ/8δ) ≈ 78.5·0.5 ≈ 40 chords (1.96 mm, sagitta 1.96²/400 ≈ 0.0096 mm); the
+        // lines keep ⌈L/h⌉.
+        let k = 0.5523 * 50.0;
+        let arc = CubicBez::new((50.0, 0.0), (50.0, k), (k, 50.0), (0.0, 50.0));
+        let piece = Piece::new(
+            "q",
+            vec![
+                Segment { id: "a".into(), curve: Curve::Line(Line::new((0.0, 0.0), (50.0, 0.0))) },
+                Segment { id: "b".into(), curve: Curve::Cubic(arc) },
+                Segment { id: "c".into(), curve: Curve::Line(Line::new((0.0, 50.0), (0.0, 0.0))) },
+            ],
+        );
+        let g = Garment { name: "q".into(), pieces: vec![piece], seams: vec![] };
+        let opts = MeshOptions { grade_joints: false, ..MeshOptions::default() };
+        let plain = edge_counts(&g, &opts, None).unwrap_or_default();
+        let fine = edge_counts(&g, &opts, Some(0.01)).unwrap_or_default();
+        assert_eq!(plain, vec![vec![10, 16, 10]]);
+        assert_eq!((fine[0][0], fine[0][2]), (10, 10));
+        assert!((40..=42).contains(&fine[0][1]), "{fine:?}");
     }
 
     #[test]
