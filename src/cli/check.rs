@@ -1,6 +1,7 @@
 //! `unseam check OUTDIR`: verify a run folder and recompute every quality metric from its
 //! `garment.unseam.json` and `parameterization.json` alone, print them as a table, and exit 1
-//! when the folder was tampered with or a seam's C0 max exceeds `--max-seam-mm`.
+//! when the folder was tampered with, a seam's C0 max exceeds `--max-seam-mm`, or the print
+//! breaks a fidelity limit (`--min-scale`, and those of the other fidelity flags given).
 //!
 //! What is checked, in order (`docs/parameterization.md`, "What `unseam check` verifies"):
 //! 1. `manifest.json` (written last by `unseam run`, `docs/output.md`): every file listed is
@@ -9,7 +10,10 @@
 //! 2. the run's integrity (`unseam_metrics::integrity`): every piece once, coverage, boundary
 //!    fidelity, orientation, a plausible `tile_mm` and dpi (`job.toml`, which must also agree
 //!    with the parameterization's `tile_mm`);
-//! 3. the seams, the cuts inside pieces and the smeared area, as measured by the metrics.
+//! 3. the seams, the cuts inside pieces and the smeared area, as measured by the metrics;
+//! 4. the print's fidelity (`unseam_metrics::FidelityLimits`): C0 on the exact seam curves,
+//!    direction against the grain and its spread, the motif's size, mirror-pair symmetry — each
+//!    against its flag; only the size is checked by default (`--min-scale 0.5`).
 //!
 //! Exit 0: all pass; 1: something failed (each named on a `FAIL:` line); 2: a file cannot be
 //! read or understood (malformed JSON, `NaN`, a truncated file: the message names the file and
@@ -24,7 +28,10 @@ use std::process::ExitCode;
 use unseam_garment::Garment;
 use unseam_io::{FolderLock, MANIFEST_NAME, Manifest};
 use unseam_metrics::integrity::check_integrity;
-use unseam_metrics::{Metrics, Report, RunInfo, evaluate, metrics_table, report_files};
+use unseam_metrics::{
+    DEFAULT_MIN_SCALE, FidelityLimits, Metrics, Report, RunInfo, evaluate, metrics_table,
+    report_files,
+};
 use unseam_param::{ParamIoError, Parameterization};
 use unseam_wallpaper::{Group, Tile};
 
@@ -47,6 +54,51 @@ pub struct Args {
     /// (default: the built-in motif of the parameterization's group).
     #[arg(long, value_name = "TILE")]
     pub tile: Option<String>,
+    /// Largest mismatch on the exact seam curves (each curve point mapped through its
+    /// triangle's affine map), mm [default: not checked].
+    #[arg(long, value_name = "MM")]
+    pub max_curve_seam_mm: Option<f64>,
+    /// Largest angle between a piece's print (its up, modulo the group's rotations) and the
+    /// piece's grain, degrees [default: not checked].
+    #[arg(long, value_name = "DEG")]
+    pub max_grain_deg: Option<f64>,
+    /// Largest spread of the print's direction over a piece (p95 of the deviation from its
+    /// mean), degrees [default: not checked].
+    #[arg(long, value_name = "DEG")]
+    pub max_spread_deg: Option<f64>,
+    /// Smallest scale p05 of a piece (1 = the tile at its size; 0.5 = the motif printed at twice
+    /// its size on over 5 % of the piece); 0 turns the check off.
+    #[arg(long, value_name = "SCALE", default_value_t = DEFAULT_MIN_SCALE)]
+    pub min_scale: f64,
+    /// Largest rotation asymmetry of a mirror pair (`mirror_of`), degrees [default: not
+    /// checked].
+    #[arg(long, value_name = "DEG")]
+    pub max_pair_asymmetry_deg: Option<f64>,
+}
+
+impl Args {
+    /// The fidelity limits the flags give; Err names a flag that is not a number ≥ 0.
+    fn fidelity_limits(&self) -> Result<FidelityLimits> {
+        let flags = [
+            ("--max-curve-seam-mm", self.max_curve_seam_mm),
+            ("--max-grain-deg", self.max_grain_deg),
+            ("--max-spread-deg", self.max_spread_deg),
+            ("--min-scale", Some(self.min_scale)),
+            ("--max-pair-asymmetry-deg", self.max_pair_asymmetry_deg),
+        ];
+        for (name, v) in flags {
+            if let Some(v) = v.filter(|v| !(v.is_finite() && *v >= 0.0)) {
+                bail!("{name} must be a number ≥ 0, got {v}");
+            }
+        }
+        Ok(FidelityLimits {
+            max_curve_seam_mm: self.max_curve_seam_mm,
+            max_grain_deg: self.max_grain_deg,
+            max_spread_deg: self.max_spread_deg,
+            min_scale: (self.min_scale > 0.0).then_some(self.min_scale),
+            max_pair_asymmetry_deg: self.max_pair_asymmetry_deg,
+        })
+    }
 }
 
 /// Run `unseam check`.
@@ -54,6 +106,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     if args.max_seam_mm.is_nan() || args.max_seam_mm < 0.0 {
         bail!("--max-seam-mm must be a number ≥ 0, got {}", args.max_seam_mm);
     }
+    let limits = args.fidelity_limits()?;
     let dir = &args.outdir;
     require_folder(dir)?;
     let mut failures = verify_manifest(dir)?;
@@ -100,7 +153,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
         );
     }
     let print_ok = judge_print(&metrics, args.max_seam_mm);
-    if failures.is_empty() && print_ok {
+    let fidelity = limits.failures(&metrics);
+    for f in &fidelity {
+        println!("FAIL: {f}");
+    }
+    if failures.is_empty() && print_ok && fidelity.is_empty() {
         println!("ok: every seam within {} mm; every file as the run wrote it", args.max_seam_mm);
         Ok(ExitCode::SUCCESS)
     } else {

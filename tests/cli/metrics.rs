@@ -202,3 +202,42 @@ fn check_refuses_a_report_tile_without_the_runs_symmetry() {
     assert!(stderr(&out).contains("noise.png is not"), "{}", stderr(&out));
     assert!(stderr(&out).contains("-symmetric"), "{}", stderr(&out));
 }
+
+/// The fidelity limits of `check`: the naive baseline prints on the grain at scale 1, so the
+/// direction limits pass at 0° (the run still fails on its folded seams); a minimum scale above 1
+/// names every piece on one `FAIL:` line and exits 1; a limit that is not a number exits 2.
+/// `report.json` and `report.html` carry the print section.
+#[test]
+fn check_holds_the_print_to_its_fidelity_limits() {
+    let (dir, _, pieces) = naive_run_folder("pants", "check-fidelity");
+    let args = |extra: &[&str]| {
+        let mut a: Vec<std::ffi::OsString> =
+            vec!["check".into(), dir.clone().into(), "--max-seam-mm".into(), "100".into()];
+        a.extend(extra.iter().map(|s| s.into()));
+        a
+    };
+    let on_grain = unseam(args(&["--max-grain-deg", "0.001", "--max-spread-deg", "0.001"]));
+    let text = stdout(&on_grain);
+    assert!(text.contains("print direction"), "{text}");
+    assert!(!text.contains("off the grain by") && !text.contains("wanders"), "{text}");
+    let small = unseam(args(&["--min-scale", "1.5"]));
+    let text = stdout(&small);
+    assert_eq!(small.status.code(), Some(1), "{text}");
+    let fail: Vec<&str> = text.lines().filter(|l| l.starts_with("FAIL: the motif")).collect();
+    assert_eq!(fail.len(), 1, "{text}");
+    assert!(pieces.iter().all(|p| fail[0].contains(&format!("{p} (1.000)"))), "{text}");
+    let bad = unseam(args(&["--max-spread-deg", "NaN"]));
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(stderr(&bad).contains("--max-spread-deg"), "{}", stderr(&bad));
+    let report = unseam(args(&["--write-report"]));
+    assert!(stdout(&report).contains("wrote "), "{}", stdout(&report));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap_or_default())
+            .unwrap_or_default();
+    let print = &v["metrics"]["print"];
+    assert_eq!(print["pieces"].as_array().map(Vec::len), Some(pieces.len()), "{print}");
+    assert_eq!(print["rotation_order"], 6);
+    assert!(v["metrics"]["seams"][0]["curve_c0_max_mm"].as_f64().is_some_and(|c| c > 1.0));
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap_or_default();
+    assert!(html.contains("Print direction and size"), "{html:.300}");
+}

@@ -2,14 +2,20 @@
 //! garment, the parameterization and the group only — never from a method's internals or the
 //! mesher's records, so a method cannot grade itself.
 //!
-//! Per seam: C0 max/mean (mm), C1 mean/max (relative), boundary fidelity along the seam.
+//! Per seam: C0 max/mean (mm), C1 mean/max (relative), boundary fidelity along the seam, and C0
+//! on the exact seam curves (`curve_seam.rs`).
 //! Per piece: area-weighted scale and conformal distributions, flipped and degenerate
 //! triangles, coverage (mesh area / exact piece area) and boundary fidelity (mm).
-//! Overall: the same, pooled. `docs/parameterization.md` defines each number.
+//! Overall: the same, pooled. The print's direction, size, mirror pairs and singularities are
+//! [`PrintMetrics`] (`print.rs`). `docs/parameterization.md` and `docs/output.md` define each
+//! number.
 
 use crate::boundary::MeshBoundary;
+use crate::curve_seam::{CurveSide, curve_continuity};
 use crate::distortion::{count_flips, triangle_distortion};
 use crate::fidelity::boundary_fidelity;
+use crate::locate::TriangleLocator;
+use crate::print::{PrintMetrics, print_metrics};
 use crate::seam::{SeamSample, SeamSide, measure_seam};
 use crate::stats::Distribution;
 use serde::{Deserialize, Serialize};
@@ -40,6 +46,19 @@ pub struct SeamMetrics {
     /// C0 may be 0: see `seam.rs`). A seam with more than [`FOLDED_SEAM_FRACTION`] is folded.
     #[serde(default)]
     pub folded_fraction: f64,
+    /// Largest C0 at points of the exact seam curves, each mapped through the affine map of the
+    /// triangle containing it (or of the nearest boundary triangle, extrapolated), mm.
+    #[serde(default)]
+    pub curve_c0_max_mm: f64,
+    /// 95th percentile of that C0 over the samples, mm.
+    #[serde(default)]
+    pub curve_c0_p95_mm: f64,
+    /// Normalised arclength on side a where the largest curve C0 occurs.
+    #[serde(default)]
+    pub curve_c0_max_at_s: f64,
+    /// Curve samples that could not be mapped (more than 2 mm outside the mesh).
+    #[serde(default)]
+    pub curve_unmeasured: usize,
 }
 
 /// A seam whose print folds back at more than this fraction of its samples counts as folded
@@ -122,6 +141,9 @@ pub struct OverallMetrics {
     /// Largest mismatch across cuts inside pieces, mm.
     #[serde(default)]
     pub cut_c0_max_mm: f64,
+    /// Largest C0 on the exact seam curves over all seams, mm.
+    #[serde(default)]
+    pub curve_c0_max_mm: f64,
 }
 
 /// Every metric of a parameterization.
@@ -139,6 +161,10 @@ pub struct Metrics {
     pub pieces: Vec<PieceMetrics>,
     /// Pooled figures.
     pub overall: OverallMetrics,
+    /// Direction and size of the print against the grain, mirror pairs, irregular vertices
+    /// and cones.
+    #[serde(default)]
+    pub print: PrintMetrics,
     /// What could not be measured (a piece without a parameterization, a group mismatch, …).
     /// Empty for a complete evaluation.
     pub problems: Vec<String>,
@@ -187,7 +213,10 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
     }
     let tile_mm = param.tile_mm();
     let sides = piece_sides(garment, param, &mut problems);
-    let (seams, all_samples) = seam_metrics(garment, &sides, group, tile_mm, &mut problems);
+    let locators: Vec<Option<TriangleLocator>> =
+        sides.iter().map(|s| s.as_ref().map(|(p, b)| TriangleLocator::new(p, b))).collect();
+    let (seams, all_samples) =
+        seam_metrics(garment, &sides, &locators, group, tile_mm, &mut problems);
     let mut pieces = Vec::new();
     let (mut scale_all, mut conf_all) = (Vec::new(), Vec::new());
     for (piece, side) in garment.pieces.iter().zip(&sides) {
@@ -198,6 +227,13 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
         conf_all.extend(conf);
     }
     let overall = overall_metrics(&seams, &pieces, &all_samples, &scale_all, &conf_all);
+    let measured: Vec<(&Piece, &PieceParam)> = garment
+        .pieces
+        .iter()
+        .zip(&sides)
+        .filter_map(|(piece, side)| side.as_ref().map(|(pp, _)| (piece, *pp)))
+        .collect();
+    let print = print_metrics(&garment.pieces, &measured, tile_mm, group.name.rotation_order());
     Metrics {
         method: param.method(),
         group: group.name.to_string(),
@@ -205,6 +241,7 @@ pub fn evaluate(garment: &Garment, param: &Parameterization, group: &Group) -> M
         seams,
         pieces,
         overall,
+        print,
         problems,
     }
 }
@@ -245,6 +282,7 @@ fn piece_sides<'a>(
 fn seam_metrics(
     garment: &Garment,
     sides: &[PieceSide],
+    locators: &[Option<TriangleLocator>],
     group: &Group,
     tile_mm: f64,
     problems: &mut Vec<String>,
@@ -264,6 +302,17 @@ fn seam_metrics(
             ));
             continue;
         };
+        let curve = match (&locators[seam.a.piece], &locators[seam.b.piece]) {
+            (Some(la), Some(lb)) => curve_continuity(
+                garment,
+                seam,
+                CurveSide { side: a, locator: la },
+                CurveSide { side: b, locator: lb },
+                group,
+                tile_mm,
+            ),
+            _ => Default::default(),
+        };
         let n = samples.len().max(1) as f64;
         let worst = samples.iter().max_by(|x, y| x.c0_mm.total_cmp(&y.c0_mm));
         seams.push(SeamMetrics {
@@ -276,6 +325,10 @@ fn seam_metrics(
             samples: samples.len(),
             boundary_max_mm: samples.iter().map(|x| x.fidelity_mm).fold(0.0, f64::max),
             folded_fraction: samples.iter().filter(|x| x.folded).count() as f64 / n,
+            curve_c0_max_mm: curve.max_mm,
+            curve_c0_p95_mm: curve.p95_mm,
+            curve_c0_max_at_s: curve.max_at_s,
+            curve_unmeasured: curve.unmeasured,
         });
         all_samples.extend(samples);
     }
@@ -354,5 +407,6 @@ fn overall_metrics(
             .chain(seams.iter().map(|s| s.boundary_max_mm))
             .fold(0.0, f64::max),
         cut_c0_max_mm: pieces.iter().map(|p| p.cut_c0_max_mm).fold(0.0, f64::max),
+        curve_c0_max_mm: seams.iter().map(|s| s.curve_c0_max_mm).fold(0.0, f64::max),
     }
 }

@@ -83,7 +83,13 @@ fn frobenius(c0: unseam_geom::Vec2, c1: unseam_geom::Vec2) -> f64 {
 }
 
 /// The s values at which to measure a seam: the even samples plus the mesh vertices on it.
-fn sample_params(seam: &Seam, ca: &ArcCurve, cb: &ArcCurve, a: SeamSide, b: SeamSide) -> Vec<f64> {
+pub(crate) fn sample_params(
+    seam: &Seam,
+    ca: &ArcCurve,
+    cb: &ArcCurve,
+    a: SeamSide,
+    b: SeamSide,
+) -> Vec<f64> {
     let n = MIN_SEAM_SAMPLES;
     let mut s: Vec<f64> = (0..n).map(|i| i as f64 / (n - 1) as f64).collect();
     for (curve, side, is_b) in [(ca, a, false), (cb, b, true)] {

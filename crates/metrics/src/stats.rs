@@ -1,4 +1,5 @@
-//! Area-weighted order statistics (median, 95th percentile, maximum) of per-triangle values.
+//! Area-weighted order statistics (quantiles, minimum, maximum, the share outside a range) of
+//! per-triangle values.
 //!
 //! A triangle's value counts in proportion to its area in mm², so a mesh that is fine in one
 //! corner and coarse elsewhere reports what the fabric shows, not what the mesher did. The
@@ -22,25 +23,60 @@ impl Distribution {
     /// The distribution of `(value, weight)` pairs; pairs with a non-finite value or a weight
     /// that is not positive are ignored. `None` when nothing is left.
     pub fn weighted(samples: &[(f64, f64)]) -> Option<Distribution> {
-        let mut v: Vec<(f64, f64)> =
+        let w = Weighted::new(samples)?;
+        Some(Distribution { median: w.quantile(0.5), p95: w.quantile(0.95), max: w.max() })
+    }
+}
+
+/// `(value, weight)` pairs sorted by value, for area-weighted quantiles (the rule of the module
+/// doc: the smallest attained value whose cumulative weight reaches the fraction q).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Weighted {
+    sorted: Vec<(f64, f64)>,
+    total: f64,
+}
+
+impl Weighted {
+    /// Pairs with a finite value and a positive weight, sorted; `None` when there are none.
+    pub fn new(samples: &[(f64, f64)]) -> Option<Weighted> {
+        let mut sorted: Vec<(f64, f64)> =
             samples.iter().copied().filter(|&(x, w)| x.is_finite() && w > 0.0).collect();
-        if v.is_empty() {
+        if sorted.is_empty() {
             return None;
         }
-        v.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let total: f64 = v.iter().map(|s| s.1).sum();
-        let quantile = |q: f64| {
-            let target = q * total;
-            let mut cum = 0.0;
-            for &(x, w) in &v {
-                cum += w;
-                if cum >= target {
-                    return x;
-                }
+        sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let total = sorted.iter().map(|s| s.1).sum();
+        Some(Weighted { sorted, total })
+    }
+
+    /// The weighted q-quantile, q ∈ [0, 1].
+    pub fn quantile(&self, q: f64) -> f64 {
+        let target = q * self.total;
+        let mut cum = 0.0;
+        for &(x, w) in &self.sorted {
+            cum += w;
+            if cum >= target {
+                return x;
             }
-            v[v.len() - 1].0
-        };
-        Some(Distribution { median: quantile(0.5), p95: quantile(0.95), max: v[v.len() - 1].0 })
+        }
+        self.max()
+    }
+
+    /// The smallest value.
+    pub fn min(&self) -> f64 {
+        self.sorted[0].0
+    }
+
+    /// The largest value.
+    pub fn max(&self) -> f64 {
+        self.sorted[self.sorted.len() - 1].0
+    }
+
+    /// The share of the weight whose value lies outside `[lo, hi]`.
+    pub fn share_outside(&self, lo: f64, hi: f64) -> f64 {
+        let out: f64 = self.sorted.iter().filter(|s| s.0 < lo || s.0 > hi).map(|s| s.1).sum();
+        // + 0.0: an empty sum is −0.0.
+        out / self.total + 0.0
     }
 }
 

@@ -1,5 +1,6 @@
 //! Plain-text views of [`Metrics`]: the aligned table `unseam check` prints and the short
-//! summary `unseam run` prints.
+//! summary `unseam run` prints. The print section (direction, size, pairs, vertices) is in
+//! both: a table per piece and per pair in the first, its worst values in the second.
 
 use crate::metrics::Metrics;
 use crate::stats::Distribution;
@@ -44,9 +45,19 @@ pub fn metrics_table(m: &Metrics, max_seam_mm: f64) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "method {}, group {}, tile {} mm", m.method, m.group, m.tile_mm);
     let mut rows = vec![
-        ["seam", "C0 max mm", "C0 mean mm", "C1 mean", "C1 max", "samples", ""]
-            .map(String::from)
-            .to_vec(),
+        [
+            "seam",
+            "C0 max mm",
+            "C0 mean mm",
+            "C1 mean",
+            "C1 max",
+            "samples",
+            "curve max",
+            "curve p95",
+            "",
+        ]
+        .map(String::from)
+        .to_vec(),
     ];
     for s in &m.seams {
         rows.push(vec![
@@ -56,6 +67,8 @@ pub fn metrics_table(m: &Metrics, max_seam_mm: f64) -> String {
             format!("{:.4}", s.c1_mean),
             format!("{:.4}", s.c1_max),
             s.samples.to_string(),
+            format!("{:.4}", s.curve_c0_max_mm),
+            format!("{:.4}", s.curve_c0_p95_mm),
             if s.folded() {
                 "FOLDED".into()
             } else if s.c0_max_mm <= max_seam_mm {
@@ -119,10 +132,77 @@ pub fn metrics_table(m: &Metrics, max_seam_mm: f64) -> String {
     ]);
     out.push('\n');
     out.push_str(&table(&rows));
+    print_tables(&mut out, m);
     for p in &m.problems {
         let _ = writeln!(out, "problem: {p}");
     }
     out
+}
+
+/// The print section of [`metrics_table`]: per piece, per mirror pair, then the vertices.
+fn print_tables(out: &mut String, m: &Metrics) {
+    let pr = &m.print;
+    let _ = writeln!(
+        out,
+        "\nprint direction (degrees against the grain, modulo {}°) and size:",
+        360 / pr.rotation_order.max(1)
+    );
+    let mut rows = vec![
+        [
+            "piece",
+            "grain",
+            "rotation",
+            "spread",
+            "scale p05",
+            "scale p50",
+            "scale min",
+            "outside %",
+            "irregular %",
+            "cones",
+            "",
+        ]
+        .map(String::from)
+        .to_vec(),
+    ];
+    for p in &pr.pieces {
+        let q = &p.print;
+        rows.push(vec![
+            q.name.clone(),
+            format!("{:.1}", q.grain_deg),
+            format!("{:.2}", q.rotation_deg),
+            format!("{:.2}", q.spread_deg),
+            format!("{:.3}", q.scale_p05),
+            format!("{:.3}", q.scale_p50),
+            format!("{:.3}", q.scale_min),
+            format!("{:.1}", 100.0 * q.scale_outside),
+            format!("{:.2}", 100.0 * p.irregular_share),
+            p.cones.to_string(),
+            if q.mirrored { "mirrored".into() } else { String::new() },
+        ]);
+    }
+    out.push_str(&table(&rows));
+    if !pr.pairs.is_empty() {
+        let mut rows = vec![
+            ["mirror pair", "rotation asymmetry", "scale difference %"].map(String::from).to_vec(),
+        ];
+        for q in &pr.pairs {
+            rows.push(vec![
+                format!("{}/{}", q.piece, q.mirror_of),
+                format!("{:.2}", q.rotation_asymmetry_deg),
+                format!("{:.2}", q.scale_difference_pct),
+            ]);
+        }
+        out.push('\n');
+        out.push_str(&table(&rows));
+    }
+    let _ = writeln!(
+        out,
+        "\nvertices: {} of {} interior vertices irregular ({:.2} %), {} cones",
+        pr.irregular_vertices,
+        pr.interior_vertices,
+        100.0 * pr.irregular_share,
+        pr.cones_total
+    );
 }
 
 /// A seam whose C0 exceeds this (mm) is called out at the end of a run of a seamless method
@@ -189,8 +269,64 @@ pub fn metrics_summary(m: &Metrics) -> String {
             w.name, w.c0_max_mm, w.c0_max_at_s
         );
     }
+    print_summary(&mut s, m);
     for p in &m.problems {
         let _ = writeln!(s, "problem: {p}");
     }
     s
+}
+
+/// The print section of [`metrics_summary`]: the worst values, one line each.
+fn print_summary(s: &mut String, m: &Metrics) {
+    let pr = &m.print;
+    let worst = |f: fn(&crate::PiecePrint) -> f64| {
+        pr.pieces
+            .iter()
+            .max_by(|a, b| f(&a.print).total_cmp(&f(&b.print)))
+            .map_or("-".to_string(), |p| p.print.name.clone())
+    };
+    if !pr.pieces.is_empty() {
+        let _ = writeln!(
+            s,
+            "print direction: up to {:.1}° off the grain ({}), spread p95 up to {:.1}° ({}); \
+             scale p05 {:.3}, min {:.3}, {:.1} % of the area outside [0.8, 1.25]",
+            pr.rotation_max_abs_deg,
+            worst(|p| p.rotation_deg.abs()),
+            pr.spread_max_deg,
+            worst(|p| p.spread_deg),
+            pr.scale_p05_min,
+            pr.scale_min,
+            100.0 * pr.scale_outside
+        );
+    }
+    if let Some(w) =
+        pr.pairs.iter().max_by(|a, b| a.rotation_asymmetry_deg.total_cmp(&b.rotation_asymmetry_deg))
+    {
+        let _ = writeln!(
+            s,
+            "mirror pairs: {} pair(s), asymmetry up to {:.1}° ({}/{}), scale difference up to {:.1} %",
+            pr.pairs.len(),
+            w.rotation_asymmetry_deg,
+            w.piece,
+            w.mirror_of,
+            pr.pair_scale_difference_max_pct
+        );
+    }
+    if pr.irregular_vertices > 0 {
+        let _ = writeln!(
+            s,
+            "vertices: {} of {} interior vertices have a pattern angle sum off 360° ({:.2} %), {} of them cones",
+            pr.irregular_vertices,
+            pr.interior_vertices,
+            100.0 * pr.irregular_share,
+            pr.cones_total
+        );
+    }
+    if let Some(w) = m.seams.iter().max_by(|a, b| a.curve_c0_max_mm.total_cmp(&b.curve_c0_max_mm)) {
+        let _ = writeln!(
+            s,
+            "on the exact seam curves: C0 max {:.3} mm ({} at s = {:.3})",
+            w.curve_c0_max_mm, w.name, w.curve_c0_max_at_s
+        );
+    }
 }

@@ -1,5 +1,6 @@
 //! `report.html`: one static page (inline style, no scripts, no network) with the summary
-//! tables, every seam strip and every heat map, linked by relative paths.
+//! tables (seams, pieces, the print's direction and size per piece, mirror pairs, cones), every
+//! seam strip and every heat map, linked by relative paths.
 
 use super::heatmap::{CONFORMAL_TOP, conformal_colour};
 use super::{RunInfo, heat_map_path, strip_path};
@@ -36,6 +37,8 @@ pub fn report_html(
     head_and_summary(&mut h, garment, m);
     seams_table(&mut h, m);
     pieces_table(&mut h, m);
+    print_table(&mut h, m);
+    pairs_and_cones(&mut h, m);
     strip_figures(&mut h, m, strips);
     heat_map_figures(&mut h, maps);
     run_sections(&mut h, run);
@@ -70,6 +73,18 @@ fn head_and_summary(h: &mut String, garment: &Garment, m: &Metrics) {
         o.coverage,
         o.boundary_max_mm
     );
+    let pr = &m.print;
+    let _ = writeln!(
+        h,
+        "<p>On the exact seam curves: C0 max <b>{:.3} mm</b>. Print: up to <b>{:.1}°</b> off the \
+         grain, spread up to {:.1}°, scale p05 ≥ {:.3} (min {:.3}); {} cones.</p>",
+        o.curve_c0_max_mm,
+        pr.rotation_max_abs_deg,
+        pr.spread_max_deg,
+        pr.scale_p05_min,
+        pr.scale_min,
+        pr.cones_total
+    );
     for p in &m.problems {
         let _ = writeln!(h, "<p class=\"over\">Problem: {}</p>", esc(p));
     }
@@ -78,21 +93,26 @@ fn head_and_summary(h: &mut String, garment: &Garment, m: &Metrics) {
 /// The per-seam table.
 fn seams_table(h: &mut String, m: &Metrics) {
     h.push_str("<h2>Seams</h2>\n<p>C0: distance between the two sides' pattern points modulo the group, \
-        in mm of fabric. C1: relative jump of the print's Jacobian across the seam (0 = smooth).</p>\n\
+        in mm of fabric. C1: relative jump of the print's Jacobian across the seam (0 = smooth). \
+        Curve: C0 at points of the exact seam curves, each mapped through its triangle's affine map \
+        (the chords of the mesh left out).</p>\n\
         <table><tr><th>seam</th><th>C0 max mm</th><th>C0 mean mm</th><th>at s</th><th>C1 mean</th>\
-        <th>C1 max</th><th>samples</th></tr>\n");
+        <th>C1 max</th><th>samples</th><th>curve C0 max mm</th><th>curve C0 p95 mm</th></tr>\n");
     for s in &m.seams {
         let _ = writeln!(
             h,
             "<tr><td>{}</td><td class=\"n\">{:.4}</td><td class=\"n\">{:.4}</td><td class=\"n\">{:.3}</td>\
-             <td class=\"n\">{:.4}</td><td class=\"n\">{:.4}</td><td class=\"n\">{}</td></tr>",
+             <td class=\"n\">{:.4}</td><td class=\"n\">{:.4}</td><td class=\"n\">{}</td>\
+             <td class=\"n\">{:.4}</td><td class=\"n\">{:.4}</td></tr>",
             esc(&s.name),
             s.c0_max_mm,
             s.c0_mean_mm,
             s.c0_max_at_s,
             s.c1_mean,
             s.c1_max,
-            s.samples
+            s.samples,
+            s.curve_c0_max_mm,
+            s.curve_c0_p95_mm
         );
     }
 }
@@ -120,6 +140,103 @@ fn pieces_table(h: &mut String, m: &Metrics) {
         );
     }
     h.push_str("</table>\n");
+}
+
+/// The per-piece print direction and size table.
+fn print_table(h: &mut String, m: &Metrics) {
+    let pr = &m.print;
+    let _ = writeln!(
+        h,
+        "<h2>Print direction and size</h2>\n<p>Rotation: the print's up against the piece's grain, \
+         degrees counter-clockwise, modulo {}° (the print's rotations), area-weighted circular mean; \
+         spread: p95 of the deviation from it. Scale √(σ1σ2): below 1 the motif prints larger. \
+         Outside: area share with scale outside [0.8, 1.25]. Irregular: interior vertices whose \
+         pattern angle sum is off 360°.</p>\n\
+         <table><tr><th>piece</th><th>grain °</th><th>rotation °</th><th>spread °</th>\
+         <th>scale p05</th><th>scale p50</th><th>scale min</th><th>outside %</th>\
+         <th>conformal p95</th><th>irregular %</th><th>cones</th><th>mirrored</th></tr>",
+        360 / pr.rotation_order.max(1)
+    );
+    for p in &pr.pieces {
+        let q = &p.print;
+        let conformal = m
+            .pieces
+            .iter()
+            .find(|x| x.name == q.name)
+            .and_then(|x| x.conformal)
+            .map_or("–".into(), |d| format!("{:.3}", d.p95));
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td class=\"n\">{:.1}</td><td class=\"n\">{:.2}</td>\
+             <td class=\"n\">{:.2}</td><td class=\"n\">{:.3}</td><td class=\"n\">{:.3}</td>\
+             <td class=\"n\">{:.3}</td><td class=\"n\">{:.1}</td><td class=\"n\">{conformal}</td>\
+             <td class=\"n\">{:.2}</td><td class=\"n\">{}</td><td>{}</td></tr>",
+            esc(&q.name),
+            q.grain_deg,
+            q.rotation_deg,
+            q.spread_deg,
+            q.scale_p05,
+            q.scale_p50,
+            q.scale_min,
+            100.0 * q.scale_outside,
+            100.0 * p.irregular_share,
+            p.cones,
+            if q.mirrored { "yes" } else { "" }
+        );
+    }
+    h.push_str("</table>\n");
+}
+
+/// The mirror pairs table and the cones found.
+fn pairs_and_cones(h: &mut String, m: &Metrics) {
+    let pr = &m.print;
+    if !pr.pairs.is_empty() {
+        h.push_str(
+            "<h2>Mirror pairs</h2>\n<p>Rotation asymmetry: |rotation + partner's rotation| modulo \
+             the print's rotations (0 = printed as mirror images). Scale difference: of the two \
+             scale medians.</p>\n<table><tr><th>piece</th><th>mirror of</th>\
+             <th>rotation asymmetry °</th><th>scale difference %</th></tr>\n",
+        );
+        for q in &pr.pairs {
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td class=\"n\">{:.2}</td><td class=\"n\">{:.2}</td></tr>",
+                esc(&q.piece),
+                esc(&q.mirror_of),
+                q.rotation_asymmetry_deg,
+                q.scale_difference_pct
+            );
+        }
+        h.push_str("</table>\n");
+    }
+    let _ = writeln!(
+        h,
+        "<p>Vertices: {} of {} interior vertices irregular ({:.2} %); {} cones (angle sum a \
+         multiple of {}° away from 360°).</p>",
+        pr.irregular_vertices,
+        pr.interior_vertices,
+        100.0 * pr.irregular_share,
+        pr.cones_total,
+        360 / pr.rotation_order.max(1)
+    );
+    if !pr.cones.is_empty() {
+        h.push_str(
+            "<table><tr><th>piece</th><th>at mm</th><th>angle sum °</th><th>index</th></tr>\n",
+        );
+        for c in &pr.cones {
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td class=\"n\">({:.1}, {:.1})</td><td class=\"n\">{:.1}</td>\
+                 <td class=\"n\">{:+.4}</td></tr>",
+                esc(&c.piece),
+                c.at_mm[0],
+                c.at_mm[1],
+                c.angle_sum_deg,
+                c.index
+            );
+        }
+        h.push_str("</table>\n");
+    }
 }
 
 /// One figure per seam strip, captioned with its continuity.
