@@ -49,7 +49,7 @@ pub struct Args {
     pub matching: Option<String>,
     /// Method `field`: weight of the grain term; 0 = none (pieces turn as the seams alone say),
     /// larger keeps each piece nearer its grain and twists the print inside pieces instead
-    /// [default: 0.1].
+    /// [default: 0.1; 10 with --match body].
     #[arg(long, allow_negative_numbers = true)]
     pub grain_weight: Option<f64>,
     /// Read the settings from a TOML job file (flags given as well override it).
@@ -122,7 +122,7 @@ fn job_from(a: &Args) -> Result<Job> {
         job.matching = m.clone();
     }
     if let Some(w) = a.grain_weight {
-        job.grain_weight = w;
+        job.grain_weight = Some(w);
     }
     if let Some(m) = &a.seams {
         job.seams = m.clone();

@@ -80,12 +80,16 @@ pub struct Job {
     /// Which seams must match exactly: `all` (what the garment file says; default) or `body`
     /// (centre, side and shoulder seams must, sleeve, collar, cuff and waistband seams prefer
     /// to); written to a job file only when it is not the default.
-    #[serde(default = "default_matching", rename = "match", skip_serializing_if = "is_default_matching")]
+    #[serde(
+        default = "default_matching",
+        rename = "match",
+        skip_serializing_if = "is_default_matching"
+    )]
     pub matching: String,
-    /// Method `field` only: weight of the grain term (0 = the smoothest field, no grain term);
-    /// written to a job file only when it is not the default.
-    #[serde(default = "default_grain_weight", skip_serializing_if = "is_default_grain_weight")]
-    pub grain_weight: f64,
+    /// Method `field` only: weight of the grain term (0 = none); absent = the default for the
+    /// `match` setting ([`Job::grain_weight`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub grain_weight: Option<f64>,
     /// Resource budget of the run, MB ([`budget`](super::budget)); written to a job file only
     /// when it is not the default.
     #[serde(default = "default_max_memory_mb", skip_serializing_if = "is_default_max_memory_mb")]
@@ -100,20 +104,15 @@ fn is_default_max_memory_mb(v: &f64) -> bool {
     *v == super::budget::DEFAULT_MAX_MEMORY_MB
 }
 
+/// Method `field`'s grain weight under `--match body` when none is given.
+pub const BODY_GRAIN_WEIGHT: f64 = 10.0;
+
 fn default_matching() -> String {
     "all".into()
 }
 
 fn is_default_matching(v: &str) -> bool {
     v == "all"
-}
-
-fn default_grain_weight() -> f64 {
-    unseam_methods::FieldMethodOptions::default().grain_weight
-}
-
-fn is_default_grain_weight(v: &f64) -> bool {
-    *v == default_grain_weight()
 }
 
 fn default_seams() -> String {
@@ -136,7 +135,7 @@ impl Job {
             marks: default_marks(),
             force_symmetry: false,
             seams: default_seams(),
-            grain_weight: default_grain_weight(),
+            grain_weight: None,
             matching: default_matching(),
             max_memory_mb: default_max_memory_mb(),
         }
@@ -171,6 +170,16 @@ impl Job {
         j
     }
 
+    /// Method `field`'s grain weight: as given, else 10 under `--match body` (the body stays on
+    /// its grain, the seams that prefer to match give way) and the method's default otherwise.
+    pub fn grain_weight(&self) -> f64 {
+        match self.grain_weight {
+            Some(w) => w,
+            None if self.matching == "body" => BODY_GRAIN_WEIGHT,
+            None => unseam_methods::FieldMethodOptions::default().grain_weight,
+        }
+    }
+
     /// Check the numbers before any work.
     pub fn check(&self) -> Result<()> {
         let positive = |v: f64, what: &str| -> Result<()> {
@@ -203,11 +212,12 @@ impl Job {
         if unseam_garment::MatchMode::parse(&self.matching).is_none() {
             bail!("--match must be 'all' or 'body', got '{}'", self.matching);
         }
-        if !(self.grain_weight.is_finite() && (0.0..=1e6).contains(&self.grain_weight)) {
+        let w = self.grain_weight();
+        if !(w.is_finite() && (0.0..=1e6).contains(&w)) {
             bail!(
                 "--grain-weight must be a number in 0..=1000000 (0 = no grain term, 0.1 = the \
                  default), got {}",
-                self.grain_weight
+                w
             );
         }
         if !(self.allowance_mm.is_finite() && (0.0..=100.0).contains(&self.allowance_mm)) {

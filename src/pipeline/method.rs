@@ -20,7 +20,7 @@ pub fn options(job: &Job) -> Options {
     Options {
         shape: ShapeOptions { seams, ..ShapeOptions::default() },
         field: FieldMethodOptions {
-            grain_weight: job.grain_weight,
+            grain_weight: job.grain_weight(),
             ..FieldMethodOptions::default()
         },
         ..Options::default()

@@ -39,7 +39,7 @@ use rayon::prelude::*;
 use std::time::Instant;
 use unseam_garment::{Garment, SeamMatch};
 use unseam_geom::{Point, Vec2};
-use unseam_mesh::{GarmentMesh, MeshOptions, mesh_garment};
+use unseam_mesh::{GarmentMesh, MeshOptions, mesh_garment_within_sagitta};
 use unseam_param::{MethodName, Parameterization, PieceParam};
 use unseam_wallpaper::{Group, GroupName};
 
@@ -65,6 +65,10 @@ pub struct FieldMethodOptions {
     pub grain_weight: f64,
     /// Meshing options (default 5 mm, 28°).
     pub mesh: MeshOptions,
+    /// Curved segments are sampled so that every boundary chord strays at most about this far
+    /// from the exact curve, mm (default [`DEFAULT_MAX_SAGITTA_MM`]): the print is then
+    /// continuous on the true seam curves, not only on the mesh's chords.
+    pub max_sagitta_mm: f64,
     /// Integer-search budget of the corner stage.
     pub budget: SearchBudget,
     /// Return a folded map instead of failing (for measuring; default false).
@@ -75,6 +79,10 @@ pub struct FieldMethodOptions {
     pub prefer_max_turn_deg: f64,
 }
 
+/// The default [`FieldMethodOptions::max_sagitta_mm`]: 0.0125 mm brings every curved seam of
+/// the test garments under 0.05 mm on the exact curves for about 3 % more vertices.
+pub const DEFAULT_MAX_SAGITTA_MM: f64 = 0.0125;
+
 /// The default [`FieldMethodOptions::prefer_max_turn_deg`].
 pub const DEFAULT_PREFER_MAX_TURN_DEG: f64 = 2.0;
 
@@ -83,6 +91,7 @@ impl Default for FieldMethodOptions {
         FieldMethodOptions {
             grain_weight: DEFAULT_GRAIN_WEIGHT,
             mesh: MeshOptions::default(),
+            max_sagitta_mm: DEFAULT_MAX_SAGITTA_MM,
             budget: SearchBudget::default(),
             allow_folds: false,
             prefer_max_turn_deg: DEFAULT_PREFER_MAX_TURN_DEG,
@@ -173,7 +182,7 @@ pub fn field(
     if !(opts.grain_weight.is_finite() && opts.grain_weight >= 0.0) {
         return Err(ShapeError::TileSize(f64::NAN));
     }
-    let mesh = mesh_garment(garment, &opts.mesh)
+    let mesh = mesh_garment_within_sagitta(garment, &opts.mesh, Some(opts.max_sagitta_mm))
         .map_err(|source| ShapeError::Mesh { garment: garment.name.clone(), source })?;
     field_on_mesh(garment, &mesh, group, tile_mm, opts)
 }
@@ -193,21 +202,16 @@ fn field_stage(
     mesh: &GarmentMesh,
     target: &[f64],
 ) -> Result<FieldStage, FieldMethodError> {
-    let t0 = Instant::now();
     let dual = sewn::sew(garment, mesh);
-    eprintln!("DEV sew {:.3}", t0.elapsed().as_secs_f64());
     let grain: Vec<f64> = dual.piece_of.iter().map(|&p| target[p]).collect();
     let lambda = FIELD_ALIGNMENT / (REFERENCE_LENGTH_MM * REFERENCE_LENGTH_MM);
     let rosy = rosy::solve_field(&dual, 4, &grain, lambda).map_err(|e| ShapeError::Harmonic {
         garment: garment.name.clone(),
         source: shape::HarmonicError::Factor(format!("direction field: {e}")),
     })?;
-    eprintln!("DEV rosy {:.3}", t0.elapsed().as_secs_f64());
     let counts: Vec<usize> = mesh.pieces.iter().map(|p| p.triangles.len()).collect();
     let psi = frames::comb(&dual, &rosy, &grain, &counts);
-    eprintln!("DEV comb {:.3}", t0.elapsed().as_secs_f64());
     let singularities = singularity::singularities(garment, mesh, &dual, &rosy);
-    eprintln!("DEV sing {:.3}", t0.elapsed().as_secs_f64());
     let pieces = garment
         .pieces
         .iter()
@@ -280,9 +284,7 @@ pub fn field_on_mesh(
         b: garment.segment_name(u.seam.b),
         why: crate::warning::SeamBreak::Preferred { turn_deg: *turn },
     }));
-    eprintln!("DEV choose {:.3}", t.elapsed().as_secs_f64());
     let bound = rotation_bound::rotation_bound(&sewn, &used, &st0, opts.grain_weight, opts.budget);
-    eprintln!("DEV bound {:.3}", t.elapsed().as_secs_f64());
     let target: Vec<f64> = bound.theta.iter().map(|t| -t).collect();
     let fs = field_stage(&sewn, mesh, &target)?;
     seconds[0] = t.elapsed().as_secs_f64();

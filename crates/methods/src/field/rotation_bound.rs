@@ -113,7 +113,8 @@ pub(crate) fn hold_preferred(
     let mut broken = Vec::new();
     for (u, e) in prefer.into_iter().zip(residuals) {
         let sigma = if e.reflect { -1.0 } else { 1.0 };
-        let turn = wrap_quarter_deg((bound.theta[e.a] - sigma * bound.theta[e.b] + e.beta).to_degrees());
+        let turn =
+            wrap_quarter_deg((bound.theta[e.a] - sigma * bound.theta[e.b] + e.beta).to_degrees());
         if turn.abs() <= max_turn_deg {
             held.push(u);
         } else {
