@@ -55,7 +55,8 @@ pub struct Job {
     /// Printed length of the first lattice vector, mm.
     #[serde(default = "default_tile_mm")]
     pub tile_mm: f64,
-    /// Method (`naive`, `sixfold`, `shape`, or `auto` = the best for the group).
+    /// Method (`naive`, `sixfold`, `shape`, `crossfield`, `field`, or `auto` = the best for the
+    /// group).
     #[serde(default = "default_method")]
     pub method: String,
     /// Print resolution, dpi.

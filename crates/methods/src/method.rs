@@ -111,12 +111,13 @@ impl Method {
     }
 
     /// The best method for a group (`auto`): `sixfold` for p6/p6m (exact continuity by
-    /// construction), `shape` for groups with 4-fold rotations (it distorts the print less than
-    /// `crossfield`), else `naive`.
+    /// construction), `field` for groups with 4-fold rotations (seams as exact as `shape`'s,
+    /// with the pieces on their grain and mirror pairs symmetric — measured in docs/field.md),
+    /// else `naive`.
     pub fn auto_for(group: GroupName) -> Method {
         match group {
             GroupName::P6 | GroupName::P6m => Method::Sixfold,
-            GroupName::P4 | GroupName::P4m | GroupName::P4g => Method::Shape,
+            GroupName::P4 | GroupName::P4m | GroupName::P4g => Method::Field,
             _ => Method::Naive,
         }
     }
@@ -203,7 +204,7 @@ mod tests {
         }
         assert_eq!(Method::resolve("auto", GroupName::P6m), Ok(Method::Sixfold));
         assert_eq!(Method::resolve("auto", GroupName::P6), Ok(Method::Sixfold));
-        assert_eq!(Method::resolve("auto", GroupName::P4g), Ok(Method::Shape));
+        assert_eq!(Method::resolve("auto", GroupName::P4g), Ok(Method::Field));
         assert_eq!(Method::resolve("auto", GroupName::P3), Ok(Method::Naive));
         let err = Method::resolve("magic", GroupName::P4).err().map(|e| e.to_string());
         assert_eq!(

@@ -163,3 +163,60 @@ pub(crate) fn singularities(
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::{rosy, sewn};
+    use unseam_garment::{Curve, Piece, Seam, SeamMatch, Segment, SegmentRef};
+    use unseam_geom::Line;
+    use unseam_mesh::{MeshOptions, mesh_garment};
+
+    /// A 100 mm square whose bottom and left edges are sewn together: a cone whose apex, the
+    /// corner at the origin, has one 90° corner, so K = 270°.
+    fn cone() -> Garment {
+        let p = [(0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0)];
+        let boundary = (0..4)
+            .map(|i| Segment {
+                id: format!("s{i}"),
+                curve: Curve::Line(Line::new(p[i], p[(i + 1) % 4])),
+            })
+            .collect();
+        Garment {
+            name: "cone".into(),
+            pieces: vec![Piece::new("sq", boundary)],
+            seams: vec![Seam {
+                a: SegmentRef { piece: 0, segment: 0 },
+                b: SegmentRef { piece: 0, segment: 3 },
+                same_direction: false,
+                matching: SeamMatch::Must,
+            }],
+        }
+    }
+
+    #[test]
+    fn a_cone_of_270_degrees_holds_one_singularity_of_index_three_quarters() {
+        let g = cone();
+        let mesh = mesh_garment(&g, &MeshOptions::with_spacing(10.0)).expect("mesh");
+        let dual = sewn::sew(&g, &mesh);
+        let nf = dual.faces();
+        let field = rosy::solve_field(&dual, 4, &vec![0.0; nf], 1e-4).expect("field");
+        let s = singularities(&g, &mesh, &dual, &field);
+        assert_eq!(s.len(), 1, "{s:?}");
+        assert_eq!(s[0].m, 3, "{s:?}");
+        assert!(s[0].at_mm[0].abs() < 1e-9 && s[0].at_mm[1].abs() < 1e-9, "{s:?}");
+        assert!(s[0].on_seam);
+    }
+
+    #[test]
+    fn transport_powers_rotate_and_reflect_the_representation_vector() {
+        let r = rosy::power_map(Transport::Rotate(std::f64::consts::FRAC_PI_8), 4);
+        // nα = 90°: (1, 0) ↦ (0, 1).
+        let q = r * Point::new(1.0, 0.0);
+        assert!((q.x).abs() < 1e-12 && (q.y - 1.0).abs() < 1e-12, "{q:?}");
+        // Reflection with c = 0: conjugation.
+        let m = rosy::power_map(Transport::Reflect(0.0), 4);
+        let q = m * Point::new(0.6, 0.8);
+        assert!((q.x - 0.6).abs() < 1e-12 && (q.y + 0.8).abs() < 1e-12, "{q:?}");
+    }
+}

@@ -1,0 +1,164 @@
+//! Command-line tests: method `field` keeps the designer's print — each piece on its grain,
+//! mirror pairs mirror images of each other, no swirl, the print at its size, every `must` seam
+//! exact on the true seam curves — measured by `unseam check`'s own metrics (`report.json`,
+//! recomputed from the garment and the parameterization), on garments of `tests/data`.
+
+use crate::util::{data, stderr, stdout, temp_dir, unseam};
+use serde_json::Value;
+
+/// Run `field` on a test garment with `builtin:grid` (p4m) at 60 mm and return report.json,
+/// method.json and the run's stdout+stderr.
+fn run_field(garment: &str, test: &str, extra: &[&str]) -> (Value, Value, String) {
+    let dir = temp_dir(&format!("field-{test}-{garment}"));
+    let out = dir.join("run");
+    let g = data(&format!("garmentcode/{garment}.json"));
+    let mut args: Vec<String> = [
+        "run",
+        &g.to_string_lossy(),
+        "--pattern",
+        "builtin:grid",
+        "--group",
+        "p4m",
+        "--method",
+        "field",
+        "--dpi",
+        "10",
+        "--fabric-width-mm",
+        "2000",
+        "-q",
+        "-o",
+        &out.to_string_lossy(),
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    args.extend(extra.iter().map(|s| s.to_string()));
+    let o = unseam(&args);
+    let text = format!("{}{}", stdout(&o), stderr(&o));
+    assert_eq!(o.status.code(), Some(0), "{garment}: {text}");
+    let read = |f: &str| -> Value {
+        let p = out.join(f);
+        let t = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+        serde_json::from_str(&t).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+    };
+    (read("report.json"), read("method.json"), text)
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key].as_f64().unwrap_or_else(|| panic!("no number '{key}' in {v}"))
+}
+
+fn list<'a>(v: &'a Value, key: &str) -> &'a Vec<Value> {
+    v[key].as_array().unwrap_or_else(|| panic!("no list '{key}' in {v}"))
+}
+
+/// Pieces whose names say they are sleeves or collars (the tshirt's and shirt's limbs).
+fn is_limb_or_collar(name: &str) -> bool {
+    name.contains("sleeve") || name.contains("collar")
+}
+
+/// Every must seam continuous on the exact curves, no flips, mirror pairs symmetric, no swirl.
+fn assert_designer_print(garment: &str, report: &Value, max_main_deg: f64, max_limb_deg: f64) {
+    let m = &report["metrics"];
+    let print = &m["print"];
+    assert_eq!(num(&m["overall"], "flipped"), 0.0, "{garment}: flipped triangles");
+    for p in list(print, "pieces") {
+        let name = p["name"].as_str().unwrap_or("?");
+        let rot = num(p, "rotation_deg").abs();
+        let limit = if is_limb_or_collar(name) { max_limb_deg } else { max_main_deg };
+        assert!(rot <= limit, "{garment}: {name} is {rot:.2}° off its grain (limit {limit}°)");
+        if !is_limb_or_collar(name) {
+            let spread = num(p, "spread_deg");
+            assert!(spread <= 8.0, "{garment}: {name} swirls: spread p95 {spread:.1}°");
+        }
+    }
+    for pair in list(print, "pairs") {
+        let asym = num(pair, "rotation_asymmetry_deg");
+        let scale = num(pair, "scale_difference_pct");
+        assert!(asym <= 1.0, "{garment}: pair {pair}: asymmetry {asym:.2}°");
+        assert!(scale <= 2.0, "{garment}: pair {pair}: scale medians differ {scale:.2} %");
+    }
+    let outside = num(print, "scale_outside");
+    assert!(outside <= 0.03, "{garment}: {:.1} % of the area prints off size", 100.0 * outside);
+}
+
+/// Seams the run left to break (warned), by name `a ~ b`.
+fn broken_seams(text: &str) -> Vec<String> {
+    text.lines()
+        .filter_map(|l| l.strip_prefix("warning: seam "))
+        .filter_map(|l| l.split(" is not continuous").next())
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn field_keeps_the_tshirt_on_grain_symmetric_and_exact_on_the_true_seam_curves() {
+    let (report, method, text) = run_field("tshirt", "all", &[]);
+    assert_designer_print("tshirt", &report, 3.0, 3.0);
+    assert!(broken_seams(&text).is_empty(), "every seam must hold: {text}");
+    for s in list(&report["metrics"], "seams") {
+        let c = num(s, "curve_c0_max_mm");
+        assert!(c <= 0.05, "seam {}: {c:.3} mm apart on the exact curve", s["name"]);
+    }
+    // Each piece within 1° of the rotation the seams force on rigid pieces (or nearer its grain).
+    let forced = list(&method, "forced_rotation_deg");
+    let pieces = list(&report["metrics"]["print"], "pieces");
+    for (p, f) in pieces.iter().zip(forced) {
+        let (rot, f) = (num(p, "rotation_deg"), f.as_f64().unwrap_or(f64::NAN));
+        assert!(
+            rot.abs() <= f.abs() + 1.0,
+            "{}: {rot:.2}° turns more than the {f:.2}° the geometry forces",
+            p["name"]
+        );
+    }
+}
+
+#[test]
+fn field_with_match_body_keeps_body_pieces_within_two_degrees_and_reports_each_break() {
+    for garment in ["tshirt", "pants"] {
+        let (report, _, text) = run_field(garment, "body", &["--match", "body"]);
+        assert_designer_print(garment, &report, 2.0, 10.0);
+        let broken = broken_seams(&text);
+        // Only sleeve, collar and waistband seams may break; each is named with why.
+        for b in &broken {
+            assert!(
+                b.contains("sleeve") || b.contains("collar") || b.contains("wb_"),
+                "{garment}: a body seam broke: {b}"
+            );
+        }
+        // The tshirt's set-in sleeves hang at an angle: holding them would turn the print.
+        if garment == "tshirt" {
+            assert!(!broken.is_empty() && text.contains("match: prefer"), "{text}");
+        }
+        // Body (must) seams stay exact on the true curves.
+        for s in list(&report["metrics"], "seams") {
+            let name = s["name"].as_str().unwrap_or("?");
+            if broken.iter().any(|b| b.replace(' ', "") == name.replace(' ', "")) {
+                continue;
+            }
+            let c = num(s, "curve_c0_max_mm");
+            assert!(c <= 0.05, "{garment}: must seam {name}: {c:.3} mm on the exact curve");
+        }
+    }
+}
+
+#[test]
+fn field_refuses_a_group_without_quarter_turns_with_advice() {
+    let g = data("garmentcode/tshirt.json");
+    let o = unseam([
+        "run",
+        &g.to_string_lossy(),
+        "--pattern",
+        "builtin:grid",
+        "--group",
+        "pmm",
+        "--method",
+        "field",
+        "-q",
+        "-o",
+        &temp_dir("field-pmm").join("run").to_string_lossy(),
+    ]);
+    assert_ne!(o.status.code(), Some(0));
+    let e = stderr(&o);
+    assert!(e.contains("4-fold rotations") && e.contains("p4"), "{e}");
+}
