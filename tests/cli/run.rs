@@ -485,8 +485,10 @@ fn outputs_do_not_depend_on_the_thread_count() {
                 stack.push(name);
                 continue;
             }
-            // The manifest holds report.json's hash, so the wall times too.
-            if ["report.json", "report.html", "manifest.json"].iter().any(|n| name == Path::new(n))
+            // report.json and method.json hold wall times; the manifest holds their hashes.
+            if ["report.json", "report.html", "method.json", "manifest.json"]
+                .iter()
+                .any(|n| name == Path::new(n))
             {
                 continue;
             }
@@ -507,7 +509,10 @@ fn outputs_do_not_depend_on_the_thread_count() {
 #[test]
 fn shape_seam_mode_flag_and_unmatched_seams_are_reported() {
     let tube = crate::util::root().join("examples/tube.unseam.json");
-    let run = |name: &str, extra: &[&str]| quick_run(&tube, "builtin:p4", name, extra);
+    let run = |name: &str, extra: &[&str]| {
+        let args: Vec<&str> = ["--method", "shape"].iter().chain(extra).copied().collect();
+        quick_run(&tube, "builtin:p4", name, &args)
+    };
     let (o, transfer) = run("seams-transfer", &[]);
     assert!(o.status.success(), "{}", stderr(&o));
     let (o, fixed) = run("seams-fixed", &["--seams", "fixed"]);

@@ -38,8 +38,9 @@ pub use warning::{MethodWarning, SeamBreak};
 pub use naive::{NAIVE_GAP_MM, NaiveOptions};
 
 pub use field::{
-    FieldMethodError, FieldMethodOptions, FieldMethodReport, FieldPiece, REFERENCE_LENGTH_MM,
-    Singularity,
+    DEFAULT_GRAIN_WEIGHT, DEFAULT_MAX_SAGITTA_MM, DEFAULT_PREFER_MAX_TURN_DEG, FIELD_ALIGNMENT,
+    FieldMethodError, FieldMethodOptions, FieldMethodReport, FieldPiece, MAX_SPACING_MM,
+    REFERENCE_LENGTH_MM, SAMPLES_PER_TILE, Singularity,
 };
 
 pub use sixfold::{

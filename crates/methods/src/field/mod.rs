@@ -63,7 +63,8 @@ pub struct FieldMethodOptions {
     /// piece of 0.1 m² pulls to its grain like 100 mm of seam pulls to continuity; larger keeps
     /// pieces nearer their grain and leaves more turning for the field to absorb as twist).
     pub grain_weight: f64,
-    /// Meshing options (default 5 mm, 28°).
+    /// Meshing options (default 5 mm, 28°; at the default, larger tiles get a coarser mesh, see
+    /// [`SAMPLES_PER_TILE`]).
     pub mesh: MeshOptions,
     /// Curved segments are sampled so that every boundary chord strays at most about this far
     /// from the exact curve, mm (default [`DEFAULT_MAX_SAGITTA_MM`]): the print is then
@@ -164,6 +165,21 @@ fn check_inputs(group: &Group, tile_mm: f64) -> Result<(), FieldMethodError> {
     Ok(())
 }
 
+/// Every option in its range (the command line checks them too, naming its flags).
+fn check_options(opts: &FieldMethodOptions) -> Result<(), FieldMethodError> {
+    let bad = |option, range, value| Err(ShapeError::BadOption { option, range, value });
+    if !(opts.grain_weight.is_finite() && opts.grain_weight >= 0.0) {
+        return bad("grain_weight", "a finite number ≥ 0", opts.grain_weight);
+    }
+    if !(opts.max_sagitta_mm.is_finite() && opts.max_sagitta_mm > 0.0) {
+        return bad("max_sagitta_mm", "a positive number of mm", opts.max_sagitta_mm);
+    }
+    if !(opts.prefer_max_turn_deg.is_finite() && opts.prefer_max_turn_deg >= 0.0) {
+        return bad("prefer_max_turn_deg", "a finite number of degrees ≥ 0", opts.prefer_max_turn_deg);
+    }
+    Ok(())
+}
+
 /// The garment with `free` seams left out: they are not sewn for the field nor matched.
 fn sewn_garment(garment: &Garment) -> Garment {
     let mut g = garment.clone();
@@ -179,12 +195,29 @@ pub fn field(
     opts: &FieldMethodOptions,
 ) -> Result<FieldMethodResult, FieldMethodError> {
     check_inputs(group, tile_mm)?;
-    if !(opts.grain_weight.is_finite() && opts.grain_weight >= 0.0) {
-        return Err(ShapeError::TileSize(f64::NAN));
-    }
-    let mesh = mesh_garment_within_sagitta(garment, &opts.mesh, Some(opts.max_sagitta_mm))
+    check_options(opts)?;
+    let mesh_opts = mesh_for_tile(&opts.mesh, tile_mm);
+    let mesh = mesh_garment_within_sagitta(garment, &mesh_opts, Some(opts.max_sagitta_mm))
         .map_err(|source| ShapeError::Mesh { garment: garment.name.clone(), source })?;
     field_on_mesh(garment, &mesh, group, tile_mm, opts)
+}
+
+/// Mesh spacing per tile at the default options: a tile spans at least this many boundary
+/// samples (and so about as many triangles across), enough for a piecewise-linear map to follow
+/// the field; larger tiles get a coarser mesh (up to [`MAX_SPACING_MM`]) and a faster method.
+pub const SAMPLES_PER_TILE: f64 = 12.0;
+
+/// The coarsest spacing chosen from the tile size, mm.
+pub const MAX_SPACING_MM: f64 = 20.0;
+
+/// The default mesh options scaled to the tile (spacing tile/[`SAMPLES_PER_TILE`], never finer
+/// than the default nor coarser than [`MAX_SPACING_MM`]); options set by the caller are kept.
+fn mesh_for_tile(mesh: &MeshOptions, tile_mm: f64) -> MeshOptions {
+    if *mesh != MeshOptions::default() {
+        return *mesh;
+    }
+    let spacing = (tile_mm / SAMPLES_PER_TILE).clamp(mesh.spacing_mm, MAX_SPACING_MM.max(mesh.spacing_mm));
+    MeshOptions::with_spacing(spacing)
 }
 
 /// The field stage: faces' grain, the solve, the combing. Returns ψ per face and the report's

@@ -18,6 +18,16 @@ pub enum ShapeError {
     /// Bad tile size.
     #[error("tile size must be a positive number of mm, got {0}")]
     TileSize(f64),
+    /// An option out of its range (method `field`'s grain weight, sagitta, prefer angle).
+    #[error("option {option} must be {range}, got {value}")]
+    BadOption {
+        /// The option's name.
+        option: &'static str,
+        /// What it must be.
+        range: &'static str,
+        /// What it was.
+        value: f64,
+    },
     /// Meshing failed.
     #[error("garment '{garment}': meshing failed: {source}")]
     Mesh {
