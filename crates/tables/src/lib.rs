@@ -22,6 +22,7 @@
 pub mod crossfield;
 pub mod docs;
 pub mod field;
+pub mod field_method;
 pub mod garments;
 pub mod shape;
 pub mod sixfold;
@@ -40,5 +41,6 @@ pub fn tables() -> Vec<&'static Table> {
         &crossfield::PIECES,
         &crossfield::DISTORTION,
         &crossfield::SIZE_RULES,
+        &field_method::MEASURED,
     ]
 }
