@@ -14,11 +14,12 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 /// (method, pattern, group) — each method on the group family it serves; `naive` as the baseline.
-const METHODS: [(&str, &str, &str); 4] = [
+const METHODS: [(&str, &str, &str); 5] = [
     ("naive", "builtin:p4g", "p4g"),
     ("sixfold", "builtin:p6m", "p6m"),
     ("shape", "builtin:p4g", "p4g"),
     ("crossfield", "builtin:p4g", "p4g"),
+    ("field", "builtin:p4g", "p4g"),
 ];
 
 fn sha256_hex(bytes: &[u8]) -> String {
