@@ -152,13 +152,21 @@ pub fn run(args: Args) -> Result<ExitCode> {
             metrics.problems.len()
         );
     }
-    let print_ok = judge_print(&metrics, args.max_seam_mm);
+    let print_ok = judge_print(&metrics, &garment, args.max_seam_mm);
     let fidelity = limits.failures(&metrics);
     for f in &fidelity {
         println!("FAIL: {f}");
     }
     if failures.is_empty() && print_ok && fidelity.is_empty() {
-        println!("ok: every seam within {} mm; every file as the run wrote it", args.max_seam_mm);
+        let must = if garment.seams.iter().any(|s| s.matching != unseam_garment::SeamMatch::Must) {
+            " that must match"
+        } else {
+            ""
+        };
+        println!(
+            "ok: every seam{must} within {} mm; every file as the run wrote it",
+            args.max_seam_mm
+        );
         Ok(ExitCode::SUCCESS)
     } else {
         Ok(ExitCode::from(1))
@@ -234,9 +242,45 @@ fn job_dpi(dir: &Path, param: &Parameterization) -> Result<(Option<f64>, Vec<Str
     Ok((Some(job.dpi), failures))
 }
 
+/// The garment's seams that may break by their priority (`match: prefer` or `free`), by the
+/// metrics' seam names (`a~b`, one per garment seam, in order).
+fn may_break(metrics: &Metrics, garment: &Garment) -> Vec<bool> {
+    let by_name = |name: &str| {
+        garment.seams.iter().find(|s| {
+            format!("{}~{}", garment.segment_name(s.a), garment.segment_name(s.b)) == name
+        })
+    };
+    metrics
+        .seams
+        .iter()
+        .map(|m| by_name(&m.name).is_some_and(|s| s.matching != unseam_garment::SeamMatch::Must))
+        .collect()
+}
+
 /// Rule 3: seams, cuts and smeared area; prints a `FAIL:` line per failure. True when all pass.
-fn judge_print(metrics: &Metrics, max_seam_mm: f64) -> bool {
-    let over: Vec<&str> = metrics.seams_over(max_seam_mm).map(|s| s.name.as_str()).collect();
+/// A seam the garment lets break (`match: prefer` or `free`) is listed with its mismatch, not
+/// failed: the method was asked to break it where holding it would turn the print off grain.
+fn judge_print(metrics: &Metrics, garment: &Garment, max_seam_mm: f64) -> bool {
+    let lenient = may_break(metrics, garment);
+    let is_lenient =
+        |name: &str| metrics.seams.iter().zip(&lenient).any(|(m, &l)| l && m.name == name);
+    let broken: Vec<String> = metrics
+        .seams_over(max_seam_mm)
+        .filter(|s| is_lenient(&s.name))
+        .map(|s| format!("{} ({:.1} mm at s = {:.2})", s.name, s.c0_max_mm, s.c0_max_at_s))
+        .collect();
+    if !broken.is_empty() {
+        println!(
+            "note: {} seam(s) marked `match: prefer` or `free` break, as their priority allows: {}",
+            broken.len(),
+            broken.join(", ")
+        );
+    }
+    let over: Vec<&str> = metrics
+        .seams_over(max_seam_mm)
+        .filter(|s| !is_lenient(&s.name))
+        .map(|s| s.name.as_str())
+        .collect();
     // A cut inside a piece (a patch or tile boundary) is held to the same limit as a seam.
     let cut: Vec<&str> = metrics
         .pieces

@@ -181,6 +181,16 @@ impl Job {
         }
     }
 
+    /// Method `field`'s lower grain weights to fall back on: under `--match body` with no
+    /// weight given, 1 and then 0.1 where 10 would stretch the print (a flared skirt).
+    pub fn fallback_grain_weights(&self) -> Vec<f64> {
+        if self.grain_weight.is_none() && self.matching == "body" {
+            vec![1.0, 0.1]
+        } else {
+            Vec::new()
+        }
+    }
+
     /// Check the numbers before any work.
     pub fn check(&self) -> Result<()> {
         let positive = |v: f64, what: &str| -> Result<()> {

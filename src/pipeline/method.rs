@@ -21,6 +21,7 @@ pub fn options(job: &Job) -> Options {
         shape: ShapeOptions { seams, ..ShapeOptions::default() },
         field: FieldMethodOptions {
             grain_weight: job.grain_weight(),
+            fallback_grain_weights: job.fallback_grain_weights(),
             ..FieldMethodOptions::default()
         },
         ..Options::default()

@@ -9,6 +9,16 @@ use serde_json::Value;
 /// Run `field` on a test garment with `builtin:grid` (p4m) at 60 mm and return report.json,
 /// method.json and the run's stdout+stderr.
 fn run_field(garment: &str, test: &str, extra: &[&str]) -> (Value, Value, String) {
+    let (report, method, text, _) = run_field_in(garment, test, extra);
+    (report, method, text)
+}
+
+/// [`run_field`], also returning the run folder.
+fn run_field_in(
+    garment: &str,
+    test: &str,
+    extra: &[&str],
+) -> (Value, Value, String, std::path::PathBuf) {
     let dir = temp_dir(&format!("field-{test}-{garment}"));
     let out = dir.join("run");
     let g = data(&format!("garmentcode/{garment}.json"));
@@ -41,7 +51,7 @@ fn run_field(garment: &str, test: &str, extra: &[&str]) -> (Value, Value, String
         let t = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
         serde_json::from_str(&t).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
     };
-    (read("report.json"), read("method.json"), text)
+    (read("report.json"), read("method.json"), text, out)
 }
 
 fn num(v: &Value, key: &str) -> f64 {
@@ -140,6 +150,25 @@ fn field_with_match_body_keeps_body_pieces_within_two_degrees_and_reports_each_b
             assert!(c <= 0.05, "{garment}: must seam {name}: {c:.3} mm on the exact curve");
         }
     }
+}
+
+/// `unseam check` holds `must` seams to the limit and lists the `prefer` seams that break, with
+/// their mismatch, instead of failing them; `--match body` on a flared skirt falls back to a lower
+/// grain weight rather than stretch the print, and says so.
+#[test]
+fn check_lists_prefer_breaks_and_body_mode_never_stretches_a_flared_skirt() {
+    let (_, _, _, run) = run_field_in("tshirt", "check", &["--match", "body"]);
+    let o = unseam(["check".as_ref(), run.as_os_str()]);
+    let text = stdout(&o);
+    assert_eq!(o.status.code(), Some(0), "{text}{}", stderr(&o));
+    assert!(text.contains("note:") && text.contains("match: prefer"), "{text}");
+    assert!(text.contains("ok: every seam that must match within 0.05 mm"), "{text}");
+
+    let (report, method, text) = run_field("skirt_8_panels", "flare", &["--match", "body"]);
+    let outside = num(&report["metrics"]["print"], "scale_outside");
+    assert!(outside <= 0.03, "{:.1} % of the skirt prints off size", 100.0 * outside);
+    assert!(num(&method, "grain_weight") < 10.0, "{method}");
+    assert!(text.contains("used grain weight"), "{text}");
 }
 
 #[test]

@@ -38,9 +38,10 @@ pub use warning::{MethodWarning, SeamBreak};
 pub use naive::{NAIVE_GAP_MM, NaiveOptions};
 
 pub use field::{
-    DEFAULT_GRAIN_WEIGHT, DEFAULT_MAX_SAGITTA_MM, DEFAULT_PREFER_MAX_TURN_DEG, FIELD_ALIGNMENT,
-    FieldMethodError, FieldMethodOptions, FieldMethodReport, FieldPiece, MAX_SPACING_MM,
-    REFERENCE_LENGTH_MM, SAMPLES_PER_TILE, Singularity,
+    DEFAULT_GRAIN_WEIGHT, DEFAULT_MAX_OFF_SIZE_SHARE, DEFAULT_MAX_SAGITTA_MM,
+    DEFAULT_PREFER_MAX_TURN_DEG, FIELD_ALIGNMENT, FieldMethodError, FieldMethodOptions,
+    FieldMethodReport, FieldPiece, MAX_SPACING_MM, REFERENCE_LENGTH_MM, SAMPLES_PER_TILE,
+    Singularity,
 };
 
 pub use sixfold::{

@@ -35,6 +35,16 @@ pub enum MethodWarning {
         /// The number of corners its turns add up to.
         corners: i32,
     },
+    /// Method `field`: the grain weight asked for printed too much of the area off size, so a
+    /// lower one was used (the pieces turn more, the print keeps its size).
+    GrainWeightLowered {
+        /// The weight asked for.
+        asked: f64,
+        /// The share of the area it printed outside [0.8, 1.25].
+        off_size_share: f64,
+        /// The weight used.
+        used: f64,
+    },
 }
 
 /// Why a seam is not continuous. Every case is a right-to-wrong seam (it joins the two sides
@@ -127,6 +137,13 @@ impl fmt::Display for MethodWarning {
             MethodWarning::UnpairedStreamlineEnds { seam } => {
                 write!(f, "seam {seam}: its streamline ends could not be paired")
             }
+            MethodWarning::GrainWeightLowered { asked, off_size_share, used } => write!(
+                f,
+                "grain weight {asked} printed {:.1} % of the area off size (outside [0.8, 1.25]): \
+                 holding every must seam with the pieces on grain stretches the print; used \
+                 grain weight {used} (give --grain-weight to choose)",
+                100.0 * off_size_share
+            ),
             MethodWarning::PatchNotFourSided { piece, at, corners } => write!(
                 f,
                 "piece '{piece}': a patch near ({:.1}, {:.1}) mm is not four-sided (its corners \

@@ -146,14 +146,21 @@ pub fn measure(run: &Run) -> Result<Measured> {
     let g = with_match(&loaded, mode);
     let group = Group::new(run.variant.group());
     let print = Print { group: group.clone(), tile_mm: tile_for(&g, run.tiles) };
-    let grain_weight = if run.variant == Variant::FieldBody {
-        BODY_GRAIN_WEIGHT
+    // As `unseam run --match body` sets it: weight 10, falling back to 1 and 0.1 where 10
+    // prints more than 3 % of the area off size.
+    let (grain_weight, fallback_grain_weights) = if run.variant == Variant::FieldBody {
+        (BODY_GRAIN_WEIGHT, vec![1.0, 0.1])
     } else {
-        FieldMethodOptions::default().grain_weight
+        (FieldMethodOptions::default().grain_weight, Vec::new())
     };
     let opts = Options {
         shape: ShapeOptions { allow_folds: true, ..ShapeOptions::default() },
-        field: FieldMethodOptions { grain_weight, allow_folds: true, ..Default::default() },
+        field: FieldMethodOptions {
+            grain_weight,
+            fallback_grain_weights,
+            allow_folds: true,
+            ..Default::default()
+        },
         ..Options::default()
     };
     let method = match run.variant {

@@ -74,6 +74,13 @@ pub struct FieldMethodOptions {
     pub budget: SearchBudget,
     /// Return a folded map instead of failing (for measuring; default false).
     pub allow_folds: bool,
+    /// Lower grain weights to fall back on, in order, when the result prints more than
+    /// `max_off_size_share` of the area off size (scale outside [0.8, 1.25]): a high weight keeps
+    /// pieces on grain, but where seams force turning (a flared skirt's gores) it stretches the
+    /// print instead. Default none.
+    pub fallback_grain_weights: Vec<f64>,
+    /// See `fallback_grain_weights` (default [`DEFAULT_MAX_OFF_SIZE_SHARE`]).
+    pub max_off_size_share: f64,
     /// A `prefer` seam is held only if holding it turns its pieces against each other by at
     /// most this much, degrees (default [`DEFAULT_PREFER_MAX_TURN_DEG`]); else it is left to
     /// break and reported.
@@ -83,6 +90,9 @@ pub struct FieldMethodOptions {
 /// The default [`FieldMethodOptions::max_sagitta_mm`]: 0.0125 mm brings every curved seam of
 /// the test garments under 0.05 mm on the exact curves for about 3 % more vertices.
 pub const DEFAULT_MAX_SAGITTA_MM: f64 = 0.0125;
+
+/// The default [`FieldMethodOptions::max_off_size_share`]: 3 % of the area.
+pub const DEFAULT_MAX_OFF_SIZE_SHARE: f64 = 0.03;
 
 /// The default [`FieldMethodOptions::prefer_max_turn_deg`].
 pub const DEFAULT_PREFER_MAX_TURN_DEG: f64 = 2.0;
@@ -96,6 +106,8 @@ impl Default for FieldMethodOptions {
             budget: SearchBudget::default(),
             allow_folds: false,
             prefer_max_turn_deg: DEFAULT_PREFER_MAX_TURN_DEG,
+            fallback_grain_weights: Vec::new(),
+            max_off_size_share: DEFAULT_MAX_OFF_SIZE_SHARE,
         }
     }
 }
@@ -121,6 +133,8 @@ pub struct FieldMethodReport {
     pub n: u32,
     /// The grain weight used.
     pub grain_weight: f64,
+    /// Every grain weight tried and the share of the area it printed off size, in order.
+    pub grain_weights_tried: Vec<(f64, f64)>,
     /// Faces (triangles) of the sewn garment.
     pub faces: usize,
     /// Dual edges across seams.
@@ -175,7 +189,11 @@ fn check_options(opts: &FieldMethodOptions) -> Result<(), FieldMethodError> {
         return bad("max_sagitta_mm", "a positive number of mm", opts.max_sagitta_mm);
     }
     if !(opts.prefer_max_turn_deg.is_finite() && opts.prefer_max_turn_deg >= 0.0) {
-        return bad("prefer_max_turn_deg", "a finite number of degrees ≥ 0", opts.prefer_max_turn_deg);
+        return bad(
+            "prefer_max_turn_deg",
+            "a finite number of degrees ≥ 0",
+            opts.prefer_max_turn_deg,
+        );
     }
     Ok(())
 }
@@ -199,7 +217,45 @@ pub fn field(
     let mesh_opts = mesh_for_tile(&opts.mesh, tile_mm);
     let mesh = mesh_garment_within_sagitta(garment, &mesh_opts, Some(opts.max_sagitta_mm))
         .map_err(|source| ShapeError::Mesh { garment: garment.name.clone(), source })?;
-    field_on_mesh(garment, &mesh, group, tile_mm, opts)
+    let mut result = field_on_mesh(garment, &mesh, group, tile_mm, opts)?;
+    let mut tried = vec![(opts.grain_weight, off_size_share(&result.parameterization, tile_mm))];
+    for &w in &opts.fallback_grain_weights {
+        if tried.last().is_some_and(|t| t.1 <= opts.max_off_size_share) {
+            break;
+        }
+        let lower = FieldMethodOptions { grain_weight: w, ..opts.clone() };
+        let next = field_on_mesh(garment, &mesh, group, tile_mm, &lower)?;
+        let share = off_size_share(&next.parameterization, tile_mm);
+        if tried.iter().all(|t| share < t.1) {
+            result = next;
+        }
+        tried.push((w, share));
+    }
+    result.report.grain_weights_tried = tried;
+    Ok(result)
+}
+
+/// Share of the garment's area whose print scale √(σ₁σ₂) (J·tile_mm) is outside [0.8, 1.25]:
+/// the method's own check of its result, to choose among grain weights.
+fn off_size_share(param: &Parameterization, tile_mm: f64) -> f64 {
+    let (mut off, mut total) = (0.0, 0.0);
+    for piece in param.pieces() {
+        for (t, uv) in piece.uv().iter().enumerate() {
+            let [a, b, c] = piece.triangle_xy(t);
+            let area_xy = 0.5 * (b - a).cross(c - a);
+            let area_uv = 0.5 * (uv[1] - uv[0]).cross(uv[2] - uv[0]);
+            if area_xy.abs() <= 0.0 {
+                continue;
+            }
+            // det J = area_uv / area_xy; scale = √|det J| · tile_mm.
+            let scale = (area_uv / area_xy).abs().sqrt() * tile_mm;
+            total += area_xy.abs();
+            if !(0.8..=1.25).contains(&scale) {
+                off += area_xy.abs();
+            }
+        }
+    }
+    if total > 0.0 { off / total } else { 0.0 }
 }
 
 /// Mesh spacing per tile at the default options: a tile spans at least this many boundary
@@ -216,7 +272,8 @@ fn mesh_for_tile(mesh: &MeshOptions, tile_mm: f64) -> MeshOptions {
     if *mesh != MeshOptions::default() {
         return *mesh;
     }
-    let spacing = (tile_mm / SAMPLES_PER_TILE).clamp(mesh.spacing_mm, MAX_SPACING_MM.max(mesh.spacing_mm));
+    let spacing =
+        (tile_mm / SAMPLES_PER_TILE).clamp(mesh.spacing_mm, MAX_SPACING_MM.max(mesh.spacing_mm));
     MeshOptions::with_spacing(spacing)
 }
 
@@ -393,6 +450,7 @@ pub fn field_on_mesh(
     let report = FieldMethodReport {
         n: 4,
         grain_weight: opts.grain_weight,
+        grain_weights_tried: Vec::new(),
         faces: fs.faces,
         seam_edges: fs.seam_edges,
         pieces: fs.pieces,
@@ -467,14 +525,24 @@ fn parameterization(
     Ok(Parameterization::new(MethodName::Field, group.name, group.lattice, tile_mm, pieces)?)
 }
 
-/// The seams `field` left discontinuous, as warnings.
+/// The seams `field` left discontinuous, and a lowered grain weight, as warnings.
 pub(crate) fn warnings(report: &FieldMethodReport) -> Vec<MethodWarning> {
-    report
+    let mut out: Vec<MethodWarning> = report
         .unmatched_seams
         .iter()
         .map(|u| MethodWarning::SeamNotContinuous {
             seam: format!("{} ~ {}", u.a, u.b),
             why: u.why,
         })
-        .collect()
+        .collect();
+    if let Some(&(asked, off_size_share)) = report.grain_weights_tried.first() {
+        if asked != report.grain_weight {
+            out.push(MethodWarning::GrainWeightLowered {
+                asked,
+                off_size_share,
+                used: report.grain_weight,
+            });
+        }
+    }
+    out
 }
