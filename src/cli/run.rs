@@ -42,7 +42,7 @@ pub struct Args {
     /// thesis's comparison variant) [default: transfer].
     #[arg(long)]
     pub seams: Option<String>,
-    /// Which seams must match exactly: `all` [default] or `body` (centre, side and shoulder
+    /// Which seams must match exactly: `all` (the default) or `body` (centre, side and shoulder
     /// seams must; sleeve, collar, cuff and waistband seams prefer to, and break where holding
     /// them would turn the print off the grain; method `field` honours it).
     #[arg(long = "match")]

@@ -1,7 +1,7 @@
 //! Limbs: the pieces that form a tube held away from the body's vertical (a sleeve on an arm
 //! held out, a trouser leg in a wide stance), and the direction of that tube in the piece's own
 //! coordinates. Used by the GarmentCode import to turn a limb's grain along the limb, and by
-//! [`seam_roles`](crate::seam_roles) to tell sleeves from body pieces.
+//! [`seam_roles`](crate::seam_roles()) to tell sleeves from body pieces.
 //!
 //! The rule, geometric and topological (no names):
 //! * **Runs.** Walk a piece's boundary and group consecutive segments sewn to the same other
