@@ -123,6 +123,25 @@ fn report(loaded: &Loaded, source: &str) -> String {
         g.seams.len(),
         loaded.warnings.len()
     );
+    let _ = writeln!(out, "pieces\n{}", pieces_table(g).render("  "));
+    for (pi, p) in g.pieces.iter().enumerate() {
+        let _ = writeln!(out, "piece '{}'", p.name);
+        let _ = writeln!(out, "{}", segments_table(g, pi).render("  "));
+    }
+    let _ = writeln!(out, "seams\n{}", seams_table(g).render("  "));
+    if loaded.warnings.is_empty() {
+        let _ = writeln!(out, "warnings: none");
+    } else {
+        let _ = writeln!(out, "warnings");
+        for w in &loaded.warnings {
+            let _ = writeln!(out, "  {w}");
+        }
+    }
+    out
+}
+
+/// One row per piece: size, grain, mirror partner, role, side and 3D placement.
+fn pieces_table(g: &Garment) -> Table {
     let mut pieces = Table::new(
         &[
             "piece",
@@ -166,30 +185,34 @@ fn report(loaded: &Loaded, source: &str) -> String {
             placement,
         ]);
     }
-    let _ = writeln!(out, "pieces\n{}", pieces.render("  "));
+    pieces
+}
 
-    for (pi, p) in g.pieces.iter().enumerate() {
-        let _ = writeln!(out, "piece '{}'", p.name);
-        let mut t =
-            Table::new(&["segment", "kind", "length mm", "sewn to"], &[false, false, true, false]);
-        for (si, s) in p.boundary.iter().enumerate() {
-            let r = SegmentRef { piece: pi, segment: si };
-            let sewn = match g.seam_of(r) {
-                Some((k, is_b)) => {
-                    let seam = &g.seams[k];
-                    format!(
-                        "{} ({})",
-                        g.segment_name(if is_b { seam.a } else { seam.b }),
-                        unseam_render::seam_label(k)
-                    )
-                }
-                None => "-".to_string(),
-            };
-            t.push(vec![s.id.clone(), kind(&s.curve).into(), format!("{:.2}", s.length()), sewn]);
-        }
-        let _ = writeln!(out, "{}", t.render("  "));
+/// One row per segment of piece `pi`: kind, length and what it is sewn to.
+fn segments_table(g: &Garment, pi: usize) -> Table {
+    let p = &g.pieces[pi];
+    let mut t =
+        Table::new(&["segment", "kind", "length mm", "sewn to"], &[false, false, true, false]);
+    for (si, s) in p.boundary.iter().enumerate() {
+        let r = SegmentRef { piece: pi, segment: si };
+        let sewn = match g.seam_of(r) {
+            Some((k, is_b)) => {
+                let seam = &g.seams[k];
+                format!(
+                    "{} ({})",
+                    g.segment_name(if is_b { seam.a } else { seam.b }),
+                    unseam_render::seam_label(k)
+                )
+            }
+            None => "-".to_string(),
+        };
+        t.push(vec![s.id.clone(), kind(&s.curve).into(), format!("{:.2}", s.length()), sewn]);
     }
+    t
+}
 
+/// One row per seam: both sides, mismatch, direction, priority and role.
+fn seams_table(g: &Garment) -> Table {
     let mut seams = Table::new(
         &[
             "seam",
@@ -227,15 +250,5 @@ fn report(loaded: &Loaded, source: &str) -> String {
             role.matching(MatchMode::Body).as_str().into(),
         ]);
     }
-    let _ = writeln!(out, "seams\n{}", seams.render("  "));
-
-    if loaded.warnings.is_empty() {
-        let _ = writeln!(out, "warnings: none");
-    } else {
-        let _ = writeln!(out, "warnings");
-        for w in &loaded.warnings {
-            let _ = writeln!(out, "  {w}");
-        }
-    }
-    out
+    seams
 }

@@ -32,7 +32,7 @@ pub(crate) mod singularity;
 
 pub use singularity::Singularity;
 
-use crate::shape::{self, PieceSystem, SearchBudget, ShapeError, TransferSystem, place_corners};
+use crate::shape::{self, SearchBudget, ShapeError, place_corners};
 use crate::shape::{boundary_positions, corners, folds, roles, start};
 use crate::warning::MethodWarning;
 use rayon::prelude::*;
@@ -40,7 +40,7 @@ use std::time::Instant;
 use unseam_garment::{Garment, SeamMatch};
 use unseam_geom::{Point, Vec2};
 use unseam_mesh::{GarmentMesh, MeshOptions, mesh_garment_within_sagitta};
-use unseam_param::{MethodName, Parameterization, PieceParam};
+use unseam_param::{MethodName, Parameterization};
 use unseam_wallpaper::{Group, GroupName};
 
 /// The length over which the grain term and the field's smoothness balance at `grain_weight` 1:
@@ -428,24 +428,16 @@ pub fn field_on_mesh(
     for nm in &mut roles.neumann {
         nm.iter_mut().for_each(|b| *b = false);
     }
-    let mut x = solve_poisson(garment, mesh, &roles, &rigid, &loads)?;
+    let mut x = shape::solve_harmonic(garment, mesh, &roles, &rigid, &loads)?;
     seconds[2] = t.elapsed().as_secs_f64();
     let t = Instant::now();
     let flips_boundary = folds::boundary_corner_violations(mesh, &rigid, &boundary.bnd);
     let untangled = folds::untangle_folds(mesh, &roles, &mut x, tile_mm, flips_boundary);
     seconds[3] = t.elapsed().as_secs_f64();
     let folds_final: usize = untangled.folds.iter().sum();
-    if folds_final > 0 && !opts.allow_folds {
-        let (worst, &in_piece) =
-            untangled.folds.iter().enumerate().max_by_key(|(_, c)| **c).unwrap_or((0, &0));
-        return Err(ShapeError::Folded {
-            garment: garment.name.clone(),
-            count: folds_final,
-            piece: garment.pieces[worst].name.clone(),
-            in_piece,
-        });
-    }
-    let parameterization = parameterization(garment, mesh, group, tile_mm, &untangled.uv)?;
+    shape::refuse_folds(garment, &untangled, opts.allow_folds)?;
+    let parameterization =
+        shape::parameterization(MethodName::Field, garment, mesh, group, tile_mm, &untangled.uv)?;
     let index_sum = fs.singularities.iter().map(|s| s.m).sum();
     let report = FieldMethodReport {
         n: 4,
@@ -478,51 +470,6 @@ fn free_seams(garment: &Garment) -> Vec<shape::UnmatchedSeam> {
             why: crate::warning::SeamBreak::Free,
         })
         .collect()
-}
-
-/// Assemble, factorise and solve the garment-wide Poisson system.
-fn solve_poisson(
-    garment: &Garment,
-    mesh: &GarmentMesh,
-    roles: &roles::Roles,
-    rigid: &[Vec<Point>],
-    loads: &[Vec<Vec2>],
-) -> Result<Vec<Point>, FieldMethodError> {
-    let systems: Vec<PieceSystem<'_>> = (0..garment.pieces.len())
-        .map(|p| PieceSystem {
-            name: &garment.pieces[p].name,
-            mesh: &mesh.pieces[p],
-            roles: &roles.roles[p],
-            rigid: &rigid[p],
-            neumann: &roles.neumann[p],
-            loads: &loads[p],
-        })
-        .collect();
-    let sys = TransferSystem::new(&systems, roles.n_unknowns)
-        .map_err(|source| ShapeError::Harmonic { garment: garment.name.clone(), source })?;
-    Ok(sys.solve())
-}
-
-/// The common parameterization: the mesh as it is, each corner's pattern point from `uv`.
-fn parameterization(
-    garment: &Garment,
-    mesh: &GarmentMesh,
-    group: &Group,
-    tile_mm: f64,
-    uv: &[Vec<Point>],
-) -> Result<Parameterization, FieldMethodError> {
-    let pieces = (0..garment.pieces.len())
-        .map(|p| {
-            let pm = &mesh.pieces[p];
-            PieceParam::new(
-                garment.pieces[p].name.clone(),
-                pm.vertices.clone(),
-                pm.triangles.clone(),
-                pm.triangles.iter().map(|t| t.map(|i| uv[p][i as usize])).collect(),
-            )
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(Parameterization::new(MethodName::Field, group.name, group.lattice, tile_mm, pieces)?)
 }
 
 /// The seams `field` left discontinuous, and a lowered grain weight, as warnings.

@@ -141,14 +141,15 @@ pub fn shape_with_stages(
     let t_h = Instant::now();
     let roles =
         roles::assign_roles(mesh, &boundary, &placed.transfers, opts.free_boundary, opts.seams);
-    let mut x = solve_harmonic(garment, mesh, &roles, &rigid)?;
+    let mut x = solve_harmonic(garment, mesh, &roles, &rigid, &[])?;
     let harmonic_solution = x.clone();
     let harmonic_seconds = t_h.elapsed().as_secs_f64();
     // (6), (7) Quality: count folds and corner flips; untangle folds keeping the seam coupling.
     let flips_boundary = folds::boundary_corner_violations(mesh, &rigid, &boundary.bnd);
     let untangled = folds::untangle_folds(mesh, &roles, &mut x, tile_mm, flips_boundary);
-    refuse_folds(garment, &untangled, opts)?;
-    let parameterization = parameterization(garment, mesh, group, tile_mm, &untangled.uv)?;
+    refuse_folds(garment, &untangled, opts.allow_folds)?;
+    let parameterization =
+        parameterization(MethodName::Shape, garment, mesh, group, tile_mm, &untangled.uv)?;
     let report = ShapeReport {
         rotation: rot,
         translation: placed,
@@ -183,12 +184,14 @@ pub fn shape_with_stages(
     Ok((ShapeResult { parameterization, report }, stages))
 }
 
-/// Assemble, factorise and solve the garment-wide system (stage 5).
-fn solve_harmonic(
+/// Assemble, factorise and solve the garment-wide system (stage 5), with extra loads per piece
+/// and vertex (`loads[p]`; none when `loads` is shorter: method `field`'s Poisson terms).
+pub(crate) fn solve_harmonic(
     garment: &Garment,
     mesh: &GarmentMesh,
     roles: &Roles,
     rigid: &[Vec<Point>],
+    loads: &[Vec<unseam_geom::Vec2>],
 ) -> Result<Vec<Point>, ShapeError> {
     let systems: Vec<PieceSystem<'_>> = (0..garment.pieces.len())
         .map(|p| PieceSystem {
@@ -197,7 +200,7 @@ fn solve_harmonic(
             roles: &roles.roles[p],
             rigid: &rigid[p],
             neumann: &roles.neumann[p],
-            loads: &[],
+            loads: loads.get(p).map_or(&[], Vec::as_slice),
         })
         .collect();
     let sys = TransferSystem::new(&systems, roles.n_unknowns)
@@ -206,13 +209,13 @@ fn solve_harmonic(
 }
 
 /// [`ShapeError::Folded`] when folds are left and the options do not allow them.
-fn refuse_folds(
+pub(crate) fn refuse_folds(
     garment: &Garment,
     untangled: &Untangled,
-    opts: &ShapeOptions,
+    allow_folds: bool,
 ) -> Result<(), ShapeError> {
     let count: usize = untangled.folds.iter().sum();
-    if count == 0 || opts.allow_folds {
+    if count == 0 || allow_folds {
         return Ok(());
     }
     let (worst, &in_piece) =
@@ -226,7 +229,8 @@ fn refuse_folds(
 }
 
 /// The common parameterization: the mesh as it is, each corner's pattern point from `uv`.
-fn parameterization(
+pub(crate) fn parameterization(
+    name: MethodName,
     garment: &Garment,
     mesh: &GarmentMesh,
     group: &Group,
@@ -244,7 +248,7 @@ fn parameterization(
             )
         })
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(Parameterization::new(MethodName::Shape, group.name, group.lattice, tile_mm, pieces)?)
+    Ok(Parameterization::new(name, group.name, group.lattice, tile_mm, pieces)?)
 }
 
 /// The seams `shape` left discontinuous, as warnings (from the report's unmatched seams).
