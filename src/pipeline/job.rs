@@ -203,18 +203,20 @@ impl Job {
         positive(self.dpi, "--dpi")?;
         positive(self.fabric_width_mm, "--fabric-width-mm")?;
         positive(self.max_memory_mb, "--max-memory-mb")?;
-        if self.dpi > 1200.0 {
-            bail!("--dpi {} is above 1200; fabric printers take 150–300", self.dpi);
+        // The limits `unseam check` holds a run folder to: one definition for both.
+        use unseam_metrics::integrity::{MAX_DPI, MIN_TILE_PX};
+        if self.dpi > MAX_DPI {
+            bail!("--dpi {} is above {MAX_DPI}; fabric printers take 150–300", self.dpi);
         }
         // A tile must cover a few printed pixels, or the print is only aliasing.
         let tile_px = self.tile_mm * self.dpi / 25.4;
-        if tile_px < 8.0 {
+        if tile_px < MIN_TILE_PX {
             bail!(
-                "--tile-mm {} is only {tile_px:.1} px at {} dpi; a printed tile needs at least 8 px \
-                 (--tile-mm {:.1} or more at this dpi)",
+                "--tile-mm {} is only {tile_px:.1} px at {} dpi; a printed tile needs at least \
+                 {MIN_TILE_PX} px (--tile-mm {:.1} or more at this dpi)",
                 self.tile_mm,
                 self.dpi,
-                8.0 * 25.4 / self.dpi
+                MIN_TILE_PX * 25.4 / self.dpi
             );
         }
         if !["transfer", "fixed"].contains(&self.seams.as_str()) {
