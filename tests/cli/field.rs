@@ -110,6 +110,12 @@ fn field_keeps_the_tshirt_on_grain_symmetric_and_exact_on_the_true_seam_curves()
         let c = num(s, "curve_c0_max_mm");
         assert!(c <= 0.05, "seam {}: {c:.3} mm apart on the exact curve", s["name"]);
     }
+    // The field's indices add up to n·χ: the sewn tshirt is a sphere with four openings (neck,
+    // waist, two cuffs), χ = −2, n = 4.
+    let check = &method["index_sum_check"];
+    assert_eq!(check["euler_characteristic"].as_i64(), Some(-2), "{check}");
+    assert_eq!(check["holds"].as_bool(), Some(true), "{check}");
+    assert!((num(check, "total") + 8.0).abs() < 1e-6, "{check}");
     // Each piece within 1° of the rotation the seams force on rigid pieces (or nearer its grain).
     let forced = list(&method, "forced_rotation_deg");
     let pieces = list(&report["metrics"]["print"], "pieces");

@@ -30,7 +30,7 @@ pub(crate) mod rotation_bound;
 pub(crate) mod sewn;
 pub(crate) mod singularity;
 
-pub use singularity::Singularity;
+pub use singularity::{IndexSumCheck, Singularity};
 
 use crate::shape::{self, SearchBudget, ShapeError, place_corners};
 use crate::shape::{boundary_positions, corners, folds, roles, start};
@@ -148,6 +148,9 @@ pub struct FieldMethodReport {
     pub singularities: Vec<Singularity>,
     /// Σ m over the singularities.
     pub index_sum: i64,
+    /// The index sum checked against the sewn garment's Euler characteristic (absent with a
+    /// right-to-wrong seam).
+    pub index_sum_check: Option<IndexSumCheck>,
     /// Seams not joined (`match: free`, or right-to-wrong under p4).
     pub unmatched_seams: Vec<shape::UnmatchedSeam>,
     /// Folded triangles after the Poisson solve, before untangling.
@@ -283,6 +286,7 @@ struct FieldStage {
     psi: Vec<f64>,
     pieces: Vec<FieldPiece>,
     singularities: Vec<Singularity>,
+    index_check: Option<IndexSumCheck>,
     faces: usize,
     seam_edges: usize,
 }
@@ -301,7 +305,7 @@ fn field_stage(
     })?;
     let counts: Vec<usize> = mesh.pieces.iter().map(|p| p.triangles.len()).collect();
     let psi = frames::comb(&dual, &rosy, &grain, &counts);
-    let singularities = singularity::singularities(garment, mesh, &dual, &rosy);
+    let indices = singularity::singularities(garment, mesh, &dual, &rosy);
     let pieces = garment
         .pieces
         .iter()
@@ -309,7 +313,14 @@ fn field_stage(
         .map(|(p, piece)| piece_rotation(&piece.name, &psi, &dual, p, piece.grain_angle()))
         .collect();
     let seam_edges = dual.edges.iter().filter(|e| e.seam.is_some()).count();
-    Ok(FieldStage { psi, pieces, singularities, faces: dual.faces(), seam_edges })
+    Ok(FieldStage {
+        psi,
+        pieces,
+        singularities: indices.singularities,
+        index_check: indices.check,
+        faces: dual.faces(),
+        seam_edges,
+    })
 }
 
 /// A piece's mean field rotation against its grain and the spread.
@@ -449,6 +460,7 @@ pub fn field_on_mesh(
         forced_rotation_deg: bound.against_grain_deg,
         singularities: fs.singularities,
         index_sum,
+        index_sum_check: fs.index_check,
         unmatched_seams: unmatched,
         folds_first_solve: untangled.folds_first_solve,
         folds_final,

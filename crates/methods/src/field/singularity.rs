@@ -69,14 +69,36 @@ fn corner_angle(a: Point, b: Point, c: Point) -> f64 {
     u.cross(v).atan2(u.dot(v)).abs()
 }
 
+/// The index sum checked against the sewn garment's topology (discrete Poincaré–Hopf with
+/// boundary): Σ_v (n·(2π − gaps_v·π − A_v) + Σ δ)/2π over every vertex — its integer index inside,
+/// its boundary term on the open boundary (gaps_v = boundary edges at v) — equals n·χ with
+/// χ = V − E + F, because every inside dual edge is crossed once from each end (its δ cancel)
+/// and the angle terms are discrete Gauss–Bonnet.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct IndexSumCheck {
+    /// χ = V − E + F of the sewn garment (seam samples welded).
+    pub euler_characteristic: i64,
+    /// Σ_v of the vertex terms, in units of 2π/n (interior indices m_v plus boundary terms).
+    pub total: f64,
+    /// |total − n·χ| ≤ 1e-6.
+    pub holds: bool,
+}
+
+/// The singularities and the index sum check (absent when a right-to-wrong seam makes the sewn
+/// garment non-orientable round some vertex).
+pub(crate) struct Indices {
+    pub singularities: Vec<Singularity>,
+    pub check: Option<IndexSumCheck>,
+}
+
 /// Every vertex of the sewn garment with a non-zero index, in vertex order of the first piece
-/// holding it.
+/// holding it, and the index sum check.
 pub(crate) fn singularities(
     garment: &Garment,
     mesh: &GarmentMesh,
     dual: &SewnDual,
     field: &RosyField,
-) -> Vec<Singularity> {
+) -> Indices {
     let mut vbase = Vec::with_capacity(mesh.pieces.len());
     let mut total = 0usize;
     for pm in &mesh.pieces {
@@ -105,6 +127,8 @@ pub(crate) fn singularities(
     }
     // Per class: Σ δ over its corners, Σ corner angles, open or not.
     let mut delta = vec![0.0f64; total];
+    let mut gaps = vec![0usize; total];
+    let mut reflected = false;
     let mut angles = vec![0.0f64; total];
     let mut open = vec![false; total];
     let mut on_seam = vec![false; total];
@@ -118,11 +142,15 @@ pub(crate) fn singularities(
                 let [a, b, cc] = [v, next, prev].map(|i| pm.vertices[i as usize]);
                 angles[root] += corner_angle(a, b, cc);
                 match dual.crossing.get(&(p, prev, v)) {
-                    None => open[root] = true,
+                    None => {
+                        open[root] = true;
+                        gaps[root] += 1;
+                    }
                     Some(&(e, f_is_a)) => {
                         let edge = dual.edges[e];
                         if matches!(edge.transport, Transport::Reflect(_)) {
                             open[root] = true;
+                            reflected = true;
                             continue;
                         }
                         if edge.seam.is_some() {
@@ -142,6 +170,26 @@ pub(crate) fn singularities(
             }
         }
     }
+    let check = (!reflected).then(|| {
+        let mut sum = 0.0;
+        let mut vertices = 0i64;
+        for slot in 0..total {
+            if classes.find(slot) != slot {
+                continue;
+            }
+            vertices += 1;
+            let gap = gaps[slot] as f64 * PI;
+            sum += (n * (TAU - gap - angles[slot]) + delta[slot]) / TAU;
+        }
+        let boundary_edges: usize = gaps.iter().sum();
+        let edges = (dual.edges.len() + boundary_edges) as i64;
+        let chi = vertices - edges + dual.faces() as i64;
+        IndexSumCheck {
+            euler_characteristic: chi,
+            total: sum,
+            holds: (sum - n * chi as f64).abs() <= 1e-6,
+        }
+    });
     let mut out = Vec::new();
     for (p, pm) in mesh.pieces.iter().enumerate() {
         for (v, at) in pm.vertices.iter().enumerate() {
@@ -161,7 +209,7 @@ pub(crate) fn singularities(
             }
         }
     }
-    out
+    Indices { singularities: out, check }
 }
 
 #[cfg(test)]
@@ -201,11 +249,16 @@ mod tests {
         let dual = sewn::sew(&g, &mesh);
         let nf = dual.faces();
         let field = rosy::solve_field(&dual, 4, &vec![0.0; nf], 1e-4).expect("field");
-        let s = singularities(&g, &mesh, &dual, &field);
+        let found = singularities(&g, &mesh, &dual, &field);
+        let s = &found.singularities;
         assert_eq!(s.len(), 1, "{s:?}");
         assert_eq!(s[0].m, 3, "{s:?}");
         assert!(s[0].at_mm[0].abs() < 1e-9 && s[0].at_mm[1].abs() < 1e-9, "{s:?}");
         assert!(s[0].on_seam);
+        // A square with two edges sewn is a disk: Σ = n·χ = 4.
+        let check = found.check.expect("orientable");
+        assert_eq!(check.euler_characteristic, 1);
+        assert!(check.holds && (check.total - 4.0).abs() < 1e-6, "{check:?}");
     }
 
     #[test]
