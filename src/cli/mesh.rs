@@ -74,7 +74,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     if !(args.max_memory_mb.is_finite() && args.max_memory_mb > 0.0) {
         anyhow::bail!("--max-memory-mb must be a positive number, got {}", args.max_memory_mb);
     }
-    let est = budget::mesh_estimate(g, &opts, args.max_memory_mb * 1e6);
+    let est = budget::mesh_estimate(g, &opts, None, args.max_memory_mb * 1e6);
     budget::check(&est, args.max_memory_mb, "the mesh", "--max-memory-mb")?;
     let start = Instant::now();
     let mesh = mesh_garment(g, &opts)

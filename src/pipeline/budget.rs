@@ -3,7 +3,8 @@
 //!
 //! The estimate follows the pipeline's own sizes:
 //! * mesh spacing h of the method: `naive` and `shape` 5 mm, `crossfield` 5 mm (its field mesh),
-//!   `sixfold` one tile (`tile_mm`) — so a 0.7 mm tile means 0.7 mm triangles;
+//!   `field` 5 mm (it only coarsens for large tiles) with its sagitta bound on curves, `sixfold`
+//!   one tile (`tile_mm`) — so a 0.7 mm tile means 0.7 mm triangles;
 //! * boundary edges: exactly the count the mesher would make ([`boundary_edge_total`]), seam
 //!   equalisation and joint grading included; grading that does not converge (an eased seam of
 //!   about 5 : 1 or more inside a loop of seams) counts as over the limit;
@@ -61,11 +62,22 @@ pub fn method_spacing_mm(method: &str, tile_mm: f64) -> f64 {
     }
 }
 
-/// The mesh part of the estimate at spacing `h` (mm), within `max_bytes`.
-pub fn mesh_estimate(garment: &Garment, opts: &MeshOptions, max_bytes: f64) -> Estimate {
+/// The sagitta bound the method samples curved segments with (`field`: the print must hold on
+/// the exact seam curves), if any.
+pub fn method_sagitta_mm(method: &str) -> Option<f64> {
+    (method == "field").then_some(unseam_methods::DEFAULT_MAX_SAGITTA_MM)
+}
+
+/// The mesh part of the estimate at spacing `h` (mm) and the sagitta bound, within `max_bytes`.
+pub fn mesh_estimate(
+    garment: &Garment,
+    opts: &MeshOptions,
+    max_sagitta_mm: Option<f64>,
+    max_bytes: f64,
+) -> Estimate {
     let h = opts.spacing_mm;
     let max_edges = (max_bytes / BYTES_PER_BOUNDARY_EDGE).clamp(1.0, 1e9) as usize;
-    let edges = boundary_edge_total(garment, opts, max_edges);
+    let edges = boundary_edge_total(garment, opts, max_sagitta_mm, max_edges);
     let area: f64 = garment.pieces.iter().map(|p| p.area()).sum();
     let e = edges.map_or(max_edges as f64 + 1.0, |n| n as f64);
     let triangles = area / (3f64.sqrt() / 4.0 * h * h) + 2.0 * e;
@@ -83,7 +95,7 @@ pub fn estimate(
     max_bytes: f64,
 ) -> Estimate {
     let opts = MeshOptions::with_spacing(method_spacing_mm(method, job.tile_mm));
-    let mut est = mesh_estimate(garment, &opts, max_bytes);
+    let mut est = mesh_estimate(garment, &opts, method_sagitta_mm(method), max_bytes);
     let px_per_mm = job.dpi / 25.4;
     let mut box_area = 0.0;
     let mut tallest: f64 = 0.0;
@@ -149,12 +161,28 @@ mod tests {
     fn the_tshirt_fits_and_a_sub_millimetre_tile_does_not() {
         let g = tshirt();
         let budget = DEFAULT_MAX_MEMORY_MB * 1e6;
-        let ok = mesh_estimate(&g, &MeshOptions::with_spacing(5.0), budget);
+        let ok = mesh_estimate(&g, &MeshOptions::with_spacing(5.0), None, budget);
         assert!(ok.boundary_edges.is_some_and(|n| n > 500 && n < 20_000), "{ok:?}");
         assert!(check(&ok, DEFAULT_MAX_MEMORY_MB, "t", "--max-memory-mb").is_ok());
-        let fine = mesh_estimate(&g, &MeshOptions::with_spacing(0.05), budget);
+        let fine = mesh_estimate(&g, &MeshOptions::with_spacing(0.05), None, budget);
         assert!(fine.triangles > 1e8, "{fine:?}");
         let e = check(&fine, DEFAULT_MAX_MEMORY_MB, "t", "--max-memory-mb").err();
         assert!(e.is_some_and(|e| e.to_string().contains("--max-memory-mb raises")));
+    }
+
+    /// Method `field` samples curves to a sagitta bound: the estimate counts exactly the edges
+    /// its mesher makes, more than at the spacing alone.
+    #[test]
+    fn the_field_estimate_counts_the_mesh_the_field_makes() {
+        let g = tshirt();
+        let opts = MeshOptions::default();
+        let plain = boundary_edge_total(&g, &opts, None, usize::MAX);
+        let sagitta = method_sagitta_mm("field");
+        let field = boundary_edge_total(&g, &opts, sagitta, usize::MAX);
+        let mesh = unseam_mesh::mesh_garment_within_sagitta(&g, &opts, sagitta)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let made: usize = mesh.pieces.iter().map(|p| p.boundary.len()).sum();
+        assert!(field > plain, "{field:?} vs {plain:?}");
+        assert_eq!(field, Some(made));
     }
 }

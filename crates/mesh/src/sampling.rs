@@ -130,9 +130,14 @@ pub(crate) fn grade(g: &Garment, counts: &mut [Vec<usize>]) {
 /// The work is bounded by `max_edges`: every round that changes a count raises the total by at
 /// least one, and the rounds stop as soon as the total passes `max_edges` (each round costs one
 /// pass over the segments). A budget check calls this before any meshing.
-pub fn boundary_edge_total(g: &Garment, opts: &MeshOptions, max_edges: usize) -> Option<usize> {
+pub fn boundary_edge_total(
+    g: &Garment,
+    opts: &MeshOptions,
+    max_sagitta_mm: Option<f64>,
+    max_edges: usize,
+) -> Option<usize> {
     opts.validate().ok()?;
-    let mut counts = edge_counts_ungraded(g, opts)?;
+    let mut counts = edge_counts_ungraded(g, opts, max_sagitta_mm)?;
     equalise_seams(g, &mut counts);
     if total_edges(&counts) > max_edges {
         return None;
@@ -184,9 +189,13 @@ fn grade_within(g: &Garment, counts: &mut [Vec<usize>], max_edges: usize) -> Opt
     }
 }
 
-/// Each segment's own count at the options' spacing (no seams, no grading); `None` for a segment
-/// without a finite positive length.
-fn edge_counts_ungraded(g: &Garment, opts: &MeshOptions) -> Option<Vec<Vec<usize>>> {
+/// Each segment's own count at the options' spacing and sagitta bound (no seams, no grading);
+/// `None` for a segment without a finite positive length.
+fn edge_counts_ungraded(
+    g: &Garment,
+    opts: &MeshOptions,
+    max_sagitta_mm: Option<f64>,
+) -> Option<Vec<Vec<usize>>> {
     let min_edges = opts.min_samples_per_segment.saturating_add(1);
     g.pieces
         .iter()
@@ -196,7 +205,7 @@ fn edge_counts_ungraded(g: &Garment, opts: &MeshOptions) -> Option<Vec<Vec<usize
                 .iter()
                 .map(|seg| {
                     let len = seg.length();
-                    let own = (len / opts.spacing_mm).ceil();
+                    let own = own_count(&seg.curve, len, opts.spacing_mm, max_sagitta_mm);
                     let own = if own < u32::MAX as f64 { own as usize } else { u32::MAX as usize };
                     (len.is_finite() && len > 0.0).then_some(own.max(min_edges))
                 })
@@ -379,8 +388,8 @@ mod tests {
             Err(e) => panic!("{e}"),
         };
         let n: usize = samples.pieces.iter().map(|p| p.points.len()).sum();
-        assert_eq!(boundary_edge_total(&g, &opts, 1_000_000), Some(n));
-        assert_eq!(boundary_edge_total(&g, &opts, n - 1), None);
+        assert_eq!(boundary_edge_total(&g, &opts, None, 1_000_000), Some(n));
+        assert_eq!(boundary_edge_total(&g, &opts, None, n - 1), None);
         // b flattened to 100 × 10 mm: a.right (100 mm) eased 10:1 onto b.left (10 mm), and the
         // bottoms sewn together, so refinement runs a.right → b.left → b.bottom → a.bottom →
         // a.right, finer every round.
@@ -389,7 +398,7 @@ mod tests {
             seg.curve = seg.curve.transformed(unseam_geom::Affine::scale_non_uniform(1.0, 0.1));
         }
         eased.seams = vec![seam(0, 1, 1, 3), seam(0, 0, 1, 0)];
-        assert_eq!(boundary_edge_total(&eased, &opts, 10_000_000), None);
+        assert_eq!(boundary_edge_total(&eased, &opts, None, 10_000_000), None);
     }
 
     #[test]
