@@ -28,6 +28,7 @@ mod serde_point;
 mod shape;
 mod sixfold;
 pub mod stages;
+mod union_find;
 mod warning;
 
 pub use error::MethodError;

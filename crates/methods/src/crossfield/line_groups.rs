@@ -9,6 +9,7 @@
 
 use super::arrangement::{Arrangement, EdgeKind};
 use super::patches::Patch;
+use crate::union_find::UnionFind;
 use unseam_garment::{Garment, SegmentRef};
 
 /// How a line group's integer length is chosen from its edges' lengths.
@@ -82,25 +83,6 @@ fn face_area(arr: &Arrangement, face: &[usize]) -> f64 {
     0.5 * twice
 }
 
-struct UnionFind(Vec<usize>);
-
-impl UnionFind {
-    fn find(&mut self, mut x: usize) -> usize {
-        while self.0[x] != x {
-            self.0[x] = self.0[self.0[x]];
-            x = self.0[x];
-        }
-        x
-    }
-    fn union(&mut self, a: usize, b: usize) {
-        let (ra, rb) = (self.find(a), self.find(b));
-        if ra != rb {
-            let (lo, hi) = (ra.min(rb), ra.max(rb));
-            self.0[hi] = lo;
-        }
-    }
-}
-
 /// Length of an edge's polyline, mm.
 pub fn edge_length(arr: &Arrangement, e: usize) -> f64 {
     arr.edges[e].points.windows(2).map(|w| (w[1] - w[0]).hypot()).sum()
@@ -127,7 +109,7 @@ pub fn line_groups(
     collapse: bool,
 ) -> Result<Sizes, String> {
     let edges = GlobalEdges::new(layouts);
-    let mut uf = UnionFind((0..edges.total).collect());
+    let mut uf = UnionFind::new(edges.total);
     join_patch_sides(g, layouts, &edges, &mut uf)?;
     join_seam_edges(g, layouts, &edges, &mut uf)?;
     let (group, lengths) = number_groups(layouts, &edges, &mut uf);

@@ -41,7 +41,7 @@ use unseam_garment::{Garment, SeamMatch};
 use unseam_geom::{Point, Vec2};
 use unseam_mesh::{GarmentMesh, MeshOptions, mesh_garment_within_sagitta};
 use unseam_param::{MethodName, Parameterization};
-use unseam_wallpaper::{Group, GroupName};
+use unseam_wallpaper::Group;
 
 /// The length over which the grain term and the field's smoothness balance at `grain_weight` 1:
 /// λ = grain_weight / REFERENCE_LENGTH_MM².
@@ -172,16 +172,6 @@ pub struct FieldMethodResult {
     pub report: FieldMethodReport,
 }
 
-fn check_inputs(group: &Group, tile_mm: f64) -> Result<(), FieldMethodError> {
-    if !matches!(group.name, GroupName::P4 | GroupName::P4m | GroupName::P4g) {
-        return Err(ShapeError::UnsupportedGroup(group.name));
-    }
-    if !(tile_mm.is_finite() && tile_mm > 0.0) {
-        return Err(ShapeError::TileSize(tile_mm));
-    }
-    Ok(())
-}
-
 /// Every option in its range (the command line checks them too, naming its flags).
 fn check_options(opts: &FieldMethodOptions) -> Result<(), FieldMethodError> {
     let bad = |option, range, value| Err(ShapeError::BadOption { option, range, value });
@@ -215,7 +205,7 @@ pub fn field(
     tile_mm: f64,
     opts: &FieldMethodOptions,
 ) -> Result<FieldMethodResult, FieldMethodError> {
-    check_inputs(group, tile_mm)?;
+    shape::check_inputs(group, tile_mm)?;
     check_options(opts)?;
     let mesh_opts = mesh_for_tile(&opts.mesh, tile_mm);
     let mesh = mesh_garment_within_sagitta(garment, &mesh_opts, Some(opts.max_sagitta_mm))
@@ -331,7 +321,9 @@ fn piece_rotation(
     p: usize,
     grain: f64,
 ) -> FieldPiece {
-    let faces: Vec<usize> = (0..dual.faces()).filter(|&f| dual.piece_of[f] == p).collect();
+    // A piece's faces are contiguous, from its base.
+    let end = dual.base.get(p + 1).copied().unwrap_or(dual.faces());
+    let faces: Vec<usize> = (dual.base[p]..end).collect();
     let area: f64 = faces.iter().map(|&f| dual.area[f]).sum();
     let mean = if area > 0.0 {
         faces.iter().map(|&f| dual.area[f] * psi[f]).sum::<f64>() / area
@@ -365,7 +357,7 @@ pub fn field_on_mesh(
     tile_mm: f64,
     opts: &FieldMethodOptions,
 ) -> Result<FieldMethodResult, FieldMethodError> {
-    check_inputs(group, tile_mm)?;
+    shape::check_inputs(group, tile_mm)?;
     let sewn = sewn_garment(garment);
     let mut seconds = [0.0; 4];
     let t = Instant::now();

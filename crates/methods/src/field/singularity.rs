@@ -15,6 +15,7 @@
 
 use super::rosy::{RosyField, power_map};
 use super::sewn::{SewnDual, Transport};
+use crate::union_find::UnionFind;
 use std::f64::consts::{PI, TAU};
 use unseam_garment::Garment;
 use unseam_geom::Point;
@@ -31,28 +32,6 @@ pub struct Singularity {
     pub m: i64,
     /// True when the vertex is on a seam.
     pub on_seam: bool,
-}
-
-/// Union-find over (piece, vertex) slots.
-struct Classes {
-    parent: Vec<usize>,
-}
-
-impl Classes {
-    fn find(&mut self, mut i: usize) -> usize {
-        while self.parent[i] != i {
-            self.parent[i] = self.parent[self.parent[i]];
-            i = self.parent[i];
-        }
-        i
-    }
-    fn join(&mut self, a: usize, b: usize) {
-        let (ra, rb) = (self.find(a), self.find(b));
-        if ra != rb {
-            let (lo, hi) = (ra.min(rb), ra.max(rb));
-            self.parent[hi] = lo;
-        }
-    }
 }
 
 fn wrap(a: f64) -> f64 {
@@ -105,7 +84,7 @@ pub(crate) fn singularities(
         vbase.push(total);
         total += pm.vertices.len();
     }
-    let mut classes = Classes { parent: (0..total).collect() };
+    let mut classes = UnionFind::new(total);
     // Seam samples are one vertex: sample k of side a meets sample ne − k of side b.
     for seam in &garment.seams {
         let ends = |p: usize, seg: usize| -> Vec<usize> {
@@ -122,7 +101,7 @@ pub(crate) fn singularities(
         let m = a.len();
         for k in 0..m {
             let kb = if seam.same_direction { k } else { m - 1 - k };
-            classes.join(a[k], b[kb]);
+            classes.union(a[k], b[kb]);
         }
     }
     // Per class: Σ δ over its corners, Σ corner angles, open or not.

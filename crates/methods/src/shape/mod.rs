@@ -83,7 +83,7 @@ pub fn shape(
     shape_on_mesh(garment, &mesh, group, tile_mm, opts)
 }
 
-fn check_inputs(group: &Group, tile_mm: f64) -> Result<(), ShapeError> {
+pub(crate) fn check_inputs(group: &Group, tile_mm: f64) -> Result<(), ShapeError> {
     if !matches!(group.name, GroupName::P4 | GroupName::P4m | GroupName::P4g) {
         return Err(ShapeError::UnsupportedGroup(group.name));
     }
